@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(inhand VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(INHAND_CONTROLLER_ONLY "Build only the controller library and its tests (no MuJoCo, GL, OpenCV)" OFF)
+option(INHAND_BUILD_TESTS "Build the tests" ON)
+option(INHAND_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# the controller side: Eigen and urdfdom only
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+set(INHAND_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(core)
+if(NOT INHAND_CONTROLLER_ONLY)
+  find_package(mujoco 2.2 REQUIRED)
+  find_package(yaml-cpp REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+  add_subdirectory(render)
+  add_subdirectory(app)
+endif()
+
+if(INHAND_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

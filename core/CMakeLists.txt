@@ -1,0 +1,21 @@
+# inhand_core: the controller side (common types, trace table, hand model, controllers, task
+# layer). Links Eigen and urdfdom only; a MuJoCo, GL or OpenCV include here fails to build.
+file(GLOB INHAND_CORE_SOURCES CONFIGURE_DEPENDS
+  common/*.cc trace/*.cc model/*.cc control/*.cc task/*.cc)
+add_library(inhand_core STATIC ${INHAND_CORE_SOURCES})
+target_include_directories(inhand_core PUBLIC ${INHAND_SOURCE_DIR})
+target_link_libraries(inhand_core PUBLIC Eigen3::Eigen PkgConfig::URDFDOM)
+target_compile_definitions(inhand_core PUBLIC
+  INHAND_MODELS_DIR="${INHAND_SOURCE_DIR}/models")
+
+if(NOT INHAND_CONTROLLER_ONLY)
+  # scenario files: yaml-cpp on top of the controller's plain config structs
+  file(GLOB INHAND_SCENARIO_SOURCES CONFIGURE_DEPENDS scenario/*.cc)
+  add_library(inhand_scenario STATIC ${INHAND_SCENARIO_SOURCES})
+  target_link_libraries(inhand_scenario PUBLIC inhand_core yaml-cpp)
+
+  # the simulation: the only place MuJoCo is used under core/
+  file(GLOB INHAND_SIM_SOURCES CONFIGURE_DEPENDS sim/*.cc)
+  add_library(inhand_sim STATIC ${INHAND_SIM_SOURCES})
+  target_link_libraries(inhand_sim PUBLIC inhand_scenario mujoco::mujoco)
+endif()

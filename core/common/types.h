@@ -1,0 +1,83 @@
+// Vocabulary shared by every layer: finger order, joint layout, and what the controller sees
+// (SensorFrame) and says (ControlCommand). Nothing here knows about MuJoCo, GL or the object.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace inhand {
+
+// canonical order, written once: thumb, fore, middle, ring; proximal to distal within a finger
+enum class Finger : int { kThumb = 0, kFore = 1, kMiddle = 2, kRing = 3 };
+inline constexpr int kNumFingers = 4;
+inline constexpr int kJointsPerFinger = 4;
+inline constexpr int kNumJoints = kNumFingers * kJointsPerFinger;
+inline constexpr std::array<char, kNumFingers> kFingerLetter = {'T', 'F', 'M', 'R'};
+inline constexpr std::array<Finger, kNumFingers> kAllFingers = {Finger::kThumb, Finger::kFore,
+                                                                Finger::kMiddle, Finger::kRing};
+
+constexpr int Index(Finger f) { return static_cast<int>(f); }
+constexpr char Letter(Finger f) { return kFingerLetter[Index(f)]; }
+// 'T','F','M','R' -> finger; returns false for anything else
+bool FingerFromLetter(char c, Finger* out);
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+using Pose = Eigen::Isometry3d;  // homogeneous transform, as the paper uses
+using JointVector = Eigen::Matrix<double, kNumJoints, 1>;
+using FingerJoints = Eigen::Matrix<double, kJointsPerFinger, 1>;
+
+// role of a finger in the grasp (paper §II.C, FIstate)
+enum class FingerRole : int { kFree = 0, kGrip = 1, kExplore = 2 };
+std::string_view RoleName(FingerRole r);
+
+// one fingertip's tactile sensor: contact flag, contact point and normal force magnitude only
+// (no force direction), as a real fingertip sensor would give
+struct TactileReading {
+  bool in_contact = false;
+  Vec3 point = Vec3::Zero();  // contact point, palm frame [m]
+  double force = 0.0;         // normal force magnitude [N]
+};
+
+// "vision": a noisy estimate of the object pose in the palm frame, refreshed at the vision rate
+struct PoseEstimate {
+  bool valid = false;
+  double stamp = 0.0;  // time the image was taken [s]
+  Pose pose = Pose::Identity();
+};
+
+// everything the controller may know about the world at one control tick
+struct SensorFrame {
+  double t = 0.0;                      // [s]
+  JointVector q = JointVector::Zero();  // measured joint angles [rad]
+  std::array<TactileReading, kNumFingers> tactile{};
+  PoseEstimate object;
+};
+
+// per-finger status the controller reports for the trace and the overlays
+struct FingerStatus {
+  FingerRole role = FingerRole::kFree;
+  int primitive = 0;          // controller-defined primitive code (see task layer)
+  double force_desired = 0.0; // [N]; 0 where the finger is not force controlled
+};
+
+// what the controller asks of the hand at one control tick, plus what it believes (trace only)
+struct ControlCommand {
+  JointVector q_desired = JointVector::Zero();  // joint servo targets [rad]
+  std::array<FingerStatus, kNumFingers> finger{};
+  int task_state = 0;   // statechart / regrasp FSM state code (1..5 = S1..S5 while regrasping)
+  int task_phase = 0;   // controller-defined phase code (approach, grasp, hold, manipulate, ...)
+  // desired object motion relative to the pose at the start of the current manipulation,
+  // expressed in the palm frame: rotation vector [rad] and translation [m]
+  bool motion_active = false;
+  Vec3 motion_rotation = Vec3::Zero();
+  Vec3 motion_translation = Vec3::Zero();
+  // the target object pose O' the controller steers to this tick (palm frame, its own estimate)
+  bool target_valid = false;
+  Pose target = Pose::Identity();
+};
+
+}  // namespace inhand
