@@ -70,6 +70,8 @@ struct ControlCommand {
   std::array<FingerStatus, kNumFingers> finger{};
   int task_state = 0;   // statechart / regrasp FSM state code (1..5 = S1..S5 while regrasping)
   int task_phase = 0;   // controller-defined phase code (approach, grasp, hold, manipulate, ...)
+  // the grasp is stable: the human holding the object may let go (paper Fig. 5)
+  bool release_object = false;
   // desired object motion relative to the pose at the start of the current manipulation,
   // expressed in the palm frame: rotation vector [rad] and translation [m]
   bool motion_active = false;

@@ -3,6 +3,7 @@
 // and a mapping read through a Reader rejects keys nobody asked for (Finish()).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -42,10 +43,18 @@ struct Range {
   std::string Describe() const;
 };
 
+// where each key path came from (the main file, an included file, or a --set override) and
+// the effective value of everything read, defaults included (the resolved scenario)
+struct Sources {
+  std::string main_file;
+  std::map<std::string, std::string> by_path;  // key path -> file, longest prefix wins
+  std::string FileOf(const std::string& path) const;
+};
+
 class Reader {
  public:
-  // `file_of` maps a node to the file it came from (includes); see Scenario loading
-  Reader(YAML::Node node, std::string path, std::shared_ptr<const std::string> file);
+  Reader(YAML::Node node, std::string path, std::shared_ptr<const Sources> sources,
+         std::shared_ptr<YAML::Node> resolved);
 
   bool Has(const std::string& key) const;
   // child mapping (must be a mapping); Finish() on it is the caller's job
@@ -78,7 +87,7 @@ class Reader {
   void Finish() const;
 
   const std::string& path() const { return path_; }
-  const std::string& file() const { return *file_; }
+  std::string file() const { return sources_->FileOf(path_); }
   int line() const;
   const YAML::Node& node() const { return node_; }
 
@@ -86,10 +95,13 @@ class Reader {
   YAML::Node Get(const std::string& key) const;  // marks the key read
   std::string Join(const std::string& key) const;
   int LineOf(const YAML::Node& n) const;
+  template <typename T>
+  void Record(const std::string& key, const T& value) const;  // into the resolved tree
 
   YAML::Node node_;
   std::string path_;
-  std::shared_ptr<const std::string> file_;
+  std::shared_ptr<const Sources> sources_;
+  std::shared_ptr<YAML::Node> resolved_;
   std::shared_ptr<std::set<std::string>> read_;
 };
 

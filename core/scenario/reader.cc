@@ -1,0 +1,296 @@
+#include "core/scenario/reader.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace inhand::scenario {
+namespace {
+
+std::string FormatNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// "a.b[2].c" -> {"a", "b", "[2]", "c"}
+std::vector<std::string> Segments(const std::string& path) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : path) {
+    if (c == '.') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else if (c == '[') {
+      if (!cur.empty()) out.push_back(cur);
+      cur = "[";
+    } else if (c == ']') {
+      cur += ']';
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(const std::string& file, int line, const std::string& path,
+                             const std::string& message)
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " +
+                         (path.empty() ? "" : path + ": ") + message),
+      file_(file),
+      line_(line),
+      path_(path) {}
+
+bool Range::Contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? v <= lo : v < lo) return false;
+  if (hi_open ? v >= hi : v > hi) return false;
+  return true;
+}
+
+std::string Range::Describe() const {
+  const bool has_lo = lo > -1e299, has_hi = hi < 1e299;
+  if (has_lo && has_hi)
+    return std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
+           (hi_open ? ")" : "]");
+  if (has_lo) return std::string(lo_open ? "> " : ">= ") + FormatNumber(lo);
+  if (has_hi) return std::string(hi_open ? "< " : "<= ") + FormatNumber(hi);
+  return "finite";
+}
+
+std::string Sources::FileOf(const std::string& path) const {
+  std::string best = main_file;
+  size_t best_len = 0;
+  for (const auto& [p, f] : by_path) {
+    const bool prefix = path.compare(0, p.size(), p) == 0 &&
+                        (path.size() == p.size() || path[p.size()] == '.' || path[p.size()] == '[');
+    if ((prefix || p.empty()) && p.size() >= best_len) {
+      best = f;
+      best_len = p.size();
+    }
+  }
+  return best;
+}
+
+Reader::Reader(YAML::Node node, std::string path, std::shared_ptr<const Sources> sources,
+               std::shared_ptr<YAML::Node> resolved)
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      sources_(std::move(sources)),
+      resolved_(std::move(resolved)),
+      read_(std::make_shared<std::set<std::string>>()) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) Fail("must be a mapping");
+}
+
+std::string Reader::Join(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+int Reader::LineOf(const YAML::Node& n) const { return n ? n.Mark().line + 1 : line(); }
+
+int Reader::line() const { return node_ && node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1; }
+
+void Reader::Fail(const std::string& message) const {
+  throw ScenarioError(file(), line(), path_, message);
+}
+
+void Reader::FailAt(const std::string& key, const std::string& message) const {
+  YAML::Node n = node_ && node_.IsMap() ? node_[key] : YAML::Node();
+  const std::string p = Join(key);
+  throw ScenarioError(sources_->FileOf(p), n ? n.Mark().line + 1 : line(), p, message);
+}
+
+bool Reader::Has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node Reader::Get(const std::string& key) const {
+  read_->insert(key);
+  if (!Has(key)) return YAML::Node();
+  return node_[key];
+}
+
+template <typename T>
+void Reader::Record(const std::string& key, const T& value) const {
+  if (!resolved_) return;
+  YAML::Node cur = *resolved_;
+  for (const std::string& seg : Segments(Join(key))) {
+    YAML::Node next;
+    if (seg.front() == '[') {
+      next = cur[std::stoi(seg.substr(1, seg.size() - 2))];
+    } else {
+      next = cur[seg];
+    }
+    cur.reset(next);
+  }
+  cur = value;
+}
+
+Reader Reader::Map(const std::string& key) const {
+  YAML::Node n = Get(key);
+  if (!n) FailAt(key, "missing (a mapping is required)");
+  if (!n.IsMap()) FailAt(key, "must be a mapping");
+  return Reader(n, Join(key), sources_, resolved_);
+}
+
+Reader Reader::MapOr(const std::string& key) const {
+  YAML::Node n = Get(key);
+  if (n && !n.IsMap()) FailAt(key, "must be a mapping");
+  return Reader(n ? n : YAML::Node(YAML::NodeType::Map), Join(key), sources_, resolved_);
+}
+
+std::vector<Reader> Reader::MapList(const std::string& key) const {
+  YAML::Node n = Get(key);
+  std::vector<Reader> out;
+  if (!n) return out;
+  if (!n.IsSequence()) FailAt(key, "must be a list of mappings");
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string p = Join(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap())
+      throw ScenarioError(sources_->FileOf(p), n[i].Mark().line + 1, p, "must be a mapping");
+    out.emplace_back(n[i], p, sources_, resolved_);
+  }
+  return out;
+}
+
+static bool ParseDouble(const YAML::Node& n, double* out) {
+  if (!n.IsScalar()) return false;
+  try {
+    *out = n.as<double>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+double Reader::Double(const std::string& key, double fallback, Range r) const {
+  YAML::Node n = Get(key);
+  double v = fallback;
+  if (n && !ParseDouble(n, &v)) FailAt(key, "must be a number, got '" + YAML::Dump(n) + "'");
+  if (n && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + FormatNumber(v));
+  Record(key, v);
+  return v;
+}
+
+double Reader::RequiredDouble(const std::string& key, Range r) const {
+  if (!Has(key)) FailAt(key, "missing (a number is required)");
+  return Double(key, 0.0, r);
+}
+
+int Reader::Int(const std::string& key, int fallback, Range r) const {
+  YAML::Node n = Get(key);
+  int v = fallback;
+  if (n) {
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = n.as<int>();
+    } catch (const YAML::Exception&) {
+      FailAt(key, "must be an integer, got '" + YAML::Dump(n) + "'");
+    }
+    if (!r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + std::to_string(v));
+  }
+  Record(key, v);
+  return v;
+}
+
+bool Reader::Bool(const std::string& key, bool fallback) const {
+  YAML::Node n = Get(key);
+  bool v = fallback;
+  if (n) {
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      FailAt(key, "must be true or false, got '" + YAML::Dump(n) + "'");
+    }
+  }
+  Record(key, v);
+  return v;
+}
+
+std::string Reader::String(const std::string& key, const std::string& fallback) const {
+  YAML::Node n = Get(key);
+  std::string v = fallback;
+  if (n) {
+    if (!n.IsScalar()) FailAt(key, "must be a string");
+    v = n.as<std::string>();
+  }
+  Record(key, v);
+  return v;
+}
+
+std::string Reader::RequiredString(const std::string& key) const {
+  if (!Has(key)) FailAt(key, "missing (a string is required)");
+  return String(key, "");
+}
+
+std::string Reader::Choice(const std::string& key, const std::string& fallback,
+                           const std::vector<std::string>& allowed) const {
+  const std::string v = String(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  FailAt(key, "must be one of {" + list + "}, got '" + v + "'");
+}
+
+std::vector<double> Reader::Doubles(const std::string& key, const std::vector<double>& fallback,
+                                    Range r) const {
+  YAML::Node n = Get(key);
+  std::vector<double> v = fallback;
+  if (n) {
+    if (!n.IsSequence()) FailAt(key, "must be a list of numbers");
+    v.clear();
+    for (size_t i = 0; i < n.size(); ++i) {
+      double x = 0;
+      if (!ParseDouble(n[i], &x))
+        FailAt(key, "element " + std::to_string(i) + " must be a number, got '" +
+                        YAML::Dump(n[i]) + "'");
+      if (!r.Contains(x))
+        FailAt(key, "element " + std::to_string(i) + " must be " + r.Describe() + ", got " +
+                        FormatNumber(x));
+      v.push_back(x);
+    }
+  }
+  Record(key, v);
+  return v;
+}
+
+Vec3 Reader::Vector3(const std::string& key, const Vec3& fallback, Range r) const {
+  const auto v = Doubles(key, {fallback.x(), fallback.y(), fallback.z()}, r);
+  if (v.size() != 3) FailAt(key, "must have 3 elements, got " + std::to_string(v.size()));
+  return Vec3(v[0], v[1], v[2]);
+}
+
+std::vector<std::string> Reader::Strings(const std::string& key,
+                                         const std::vector<std::string>& fallback) const {
+  YAML::Node n = Get(key);
+  std::vector<std::string> v = fallback;
+  if (n) {
+    if (!n.IsSequence()) FailAt(key, "must be a list of strings");
+    v.clear();
+    for (size_t i = 0; i < n.size(); ++i) {
+      if (!n[i].IsScalar()) FailAt(key, "element " + std::to_string(i) + " must be a string");
+      v.push_back(n[i].as<std::string>());
+    }
+  }
+  Record(key, v);
+  return v;
+}
+
+void Reader::Finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!read_->count(key)) {
+      const std::string p = Join(key);
+      throw ScenarioError(sources_->FileOf(p), kv.first.Mark().line + 1, p, "unknown key");
+    }
+  }
+}
+
+}  // namespace inhand::scenario

@@ -1,0 +1,125 @@
+// A scenario file, resolved and validated: a plain struct the simulation and the app read.
+// Loading merges `include:` files (the including file wins), applies `--set key=value`
+// overrides, fills defaults, and checks every key, type, range and file, failing with
+// "file:line: key.path: what is wrong". The effective values (defaults included) can be written
+// back out as the resolved scenario.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/types.h"
+#include "core/scenario/reader.h"
+
+namespace inhand::scenario {
+
+struct PhysicsSpec {
+  double timestep = 0.001;           // [s]
+  std::string integrator = "implicit";
+  std::string cone = "pyramidal";   // the paper's four-sided friction pyramids
+  double impratio = 1.0;
+  int iterations = 50;
+  int noslip_iterations = 0;
+  Vec3 gravity{0, 0, -9.81};
+};
+
+struct HandSpec {
+  std::string urdf;                       // absolute, checked to exist
+  JointVector q_initial = JointVector::Zero();
+  double kp = 2.0;                        // position servo gain [N m / rad]
+  double damping = 0.05;                  // joint damping [N m s / rad]
+  double armature = 0.0005;               // [kg m^2]
+  double friction = 1.0;                  // fingertip sliding friction coefficient
+  double tactile_threshold = 0.02;        // smallest force a pad reports as contact [N]
+};
+
+// the "human" that holds the object until the hand has it (paper Fig. 5)
+struct HumanSpec {
+  bool holds = true;
+  double release_time = -1.0;        // release at this time [s] (< 0: not by time)
+  bool release_on_request = true;    // release when the controller reports a stable grasp
+  double release_delay = 0.2;        // wait after the request before letting go [s]
+};
+
+struct DisturbanceSpec {
+  double time = 0.0;      // [s]
+  double duration = 0.01; // [s]
+  Vec3 force = Vec3::Zero();   // on the object's centre, world frame [N]
+  Vec3 torque = Vec3::Zero();  // [N m]
+};
+
+struct ObjectSpec {
+  std::string shape = "sphere";  // sphere, cylinder, ellipsoid, capsule, box
+  // MuJoCo size triple: sphere (r), cylinder/capsule (r, half length), ellipsoid (semi-axes),
+  // box (half extents)
+  Vec3 size{0.025, 0, 0};
+  double mass = 0.05;           // [kg]
+  Vec3 friction{1.0, 0.005, 0.0001};  // sliding, torsional, rolling
+  Vec3 position{0.09, 0.0, 0.05};     // initial, palm frame [m]
+  Vec3 rpy = Vec3::Zero();            // initial orientation, roll-pitch-yaw [rad]
+  HumanSpec human;
+  std::vector<DisturbanceSpec> disturbances;
+};
+
+struct NoiseSpec {
+  double vision_position_sigma = 0.0;   // [m]
+  double vision_orientation_sigma = 0.0;  // [rad], about a random axis
+  double vision_rate = 30.0;            // [Hz]
+  double tactile_point_sigma = 0.0;     // [m]
+  double tactile_force_sigma = 0.0;     // [N]
+  double joint_sigma = 0.0;             // [rad]
+};
+
+struct CameraSpec {
+  std::string name;
+  Vec3 position{0.35, 0.25, 0.2};
+  Vec3 lookat{0.07, 0.0, 0.03};
+  double fovy = 45.0;  // [deg]
+};
+
+struct OutputSpec {
+  bool video = false;
+  int width = 640, height = 480;
+  double fps = 30.0;
+  std::string camera = "front";
+  bool frames_png = false;
+  bool figures = true;
+  bool overlays = true;
+  int trace_decimation = 1;  // write every n-th control tick
+};
+
+struct Scenario {
+  std::string file;          // the scenario file as given
+  std::string name;
+  std::string description;
+  uint64_t seed = 1;
+  double duration = 5.0;     // [s]
+  double control_rate = 500.0;  // [Hz]
+  PhysicsSpec physics;
+  HandSpec hand;
+  ObjectSpec object;
+  NoiseSpec noise;
+  std::vector<CameraSpec> cameras;
+  OutputSpec outputs;
+  // the controller block, read by BuildController (core/scenario/controller_yaml.h)
+  std::optional<Reader> controller;
+  std::shared_ptr<YAML::Node> resolved;  // effective values of everything read so far
+
+  int steps_per_control() const;
+  // the resolved scenario as YAML text
+  std::string ResolvedYaml() const;
+};
+
+// one `--set key.path=value` override; the value is parsed as YAML
+struct Override {
+  std::string key;
+  std::string value;
+};
+Override ParseOverride(const std::string& text);  // throws std::invalid_argument
+
+// loads, merges includes and overrides, validates; throws ScenarioError
+Scenario LoadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+}  // namespace inhand::scenario
