@@ -1,0 +1,66 @@
+#include "core/control/composite_controller.h"
+
+#include <algorithm>
+
+namespace inhand {
+namespace {
+
+Vec3 Bounded(const Vec3& v, double bound) {
+  const double n = v.norm();
+  return n > bound ? Vec3(v * (bound / n)) : v;
+}
+
+}  // namespace
+
+void CompositeController::StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u) const {
+  const double depth = u.dot(s->x_cmd - tip);
+  s->x_ref = tip;
+  s->integral = std::clamp(depth, 0.0, config_.max_force_offset);
+}
+
+void CompositeController::StartPosition(FingerLawState* s, const Vec3& tip) const {
+  s->x_ref = s->x_cmd.isZero() ? tip : s->x_cmd;
+  s->integral = 0.0;
+}
+
+Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f,
+                                       double dt) const {
+  if (u.isZero()) return Vec3::Zero();
+  const double e = f_des - f;
+  const double bound = config_.max_force_offset;
+  s->integral = std::clamp(s->integral + config_.force_i * e * dt, -bound, bound);
+  return u * std::clamp(config_.force_p * e + s->integral, -bound, bound);
+}
+
+void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
+  s->x_ref = tip + Bounded(s->x_ref - tip, config_.max_lead);
+}
+
+Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff,
+                                    const Vec3& dp_err, const Vec3& u, double f_des, double f,
+                                    double dt) const {
+  s->x_ref += dp_ff + config_.position_gain * dp_err;
+  BoundLead(s, tip);
+  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt);
+  return s->x_cmd;
+}
+
+Vec3 CompositeController::Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal,
+                                 const Vec3& n, double f_des, double f, double dt) const {
+  const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity() - n * n.transpose();
+  const Vec3 step = tangent * (config_.tangent_gain * dt * (goal - s->x_ref));
+  s->x_ref += Bounded(step, config_.max_speed * dt);
+  // the normal part of x_ref stays on the surface the tip is at; the force channel does depth
+  s->x_ref -= n * n.dot(s->x_ref - tip);
+  BoundLead(s, tip);
+  s->x_cmd = s->x_ref + ForceChannel(s, n, f_des, f, dt);
+  return s->x_cmd;
+}
+
+Vec3 CompositeController::Position(FingerLawState* s, const Vec3& goal, double dt) const {
+  s->x_ref += Bounded(goal - s->x_ref, config_.max_speed * dt);
+  s->x_cmd = s->x_ref;
+  return s->x_cmd;
+}
+
+}  // namespace inhand

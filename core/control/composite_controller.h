@@ -1,0 +1,64 @@
+// CompositeController: the per-finger control laws of the local manipulation controller
+// (paper §II.B, Fig. 3) acting on a Cartesian fingertip reference x_ref, which IK turns into
+// joint servo targets.
+//
+//  - composite law (grip, manipulation): P on position, PI on force, superimposed into one
+//    contact-position deviation: x_ref += Δp_ff + Kp Δp_err;  x_cmd = x_ref + u (Kf e + Ki ∫e),
+//    e = f_des - f, u the planned force direction. The integral removes static force error.
+//  - hybrid law (exploration): position in the contact tangent plane, force along the normal:
+//    x_ref moves towards the goal projected on the plane ⟂ n at bounded speed;
+//    x_cmd = x_ref + n (Kf e + Ki ∫e).
+//  - position law (free motion): x_ref moves towards the goal at bounded speed; x_cmd = x_ref.
+//
+// inputs: measured fingertip centre, planned contact displacement, direction, desired and
+// sensed normal force, dt. outputs: the fingertip command x_cmd (palm frame). State: x_ref and
+// the force integral per finger (FingerLawState), reset bumplessly on primitive switches.
+#pragma once
+
+#include "core/common/types.h"
+
+namespace inhand {
+
+struct CompositeConfig {
+  double position_gain = 0.05;   // Kp: share of the pose-error displacement per cycle [-]
+  double force_p = 0.002;        // Kf [m/N]
+  double force_i = 0.04;         // Ki [m/(N s)]
+  double max_force_offset = 0.02;  // bound on |Kf e + Ki ∫e| (anti-windup) [m]
+  double max_lead = 0.008;       // bound on |x_ref - tip| [m]
+  double tangent_gain = 3.0;     // hybrid tangent-plane position gain [1/s]
+  double max_speed = 0.04;       // reference speed bound, position and hybrid laws [m/s]
+};
+
+struct FingerLawState {
+  Vec3 x_ref = Vec3::Zero();  // fingertip reference, palm frame [m]
+  double integral = 0.0;      // Ki ∫e [m]
+  Vec3 x_cmd = Vec3::Zero();  // last command
+};
+
+class CompositeController {
+ public:
+  explicit CompositeController(const CompositeConfig& config = {}) : config_(config) {}
+
+  // bumpless start of a force-controlled law from the measured tip and the last command:
+  // x_ref at the tip, the integral holding the last command's depth along `u`
+  void StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u) const;
+  // start of the position law: x_ref at the last command
+  void StartPosition(FingerLawState* s, const Vec3& tip) const;
+
+  // @pre u is unit (or zero: no force channel)
+  Vec3 Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff, const Vec3& dp_err,
+                 const Vec3& u, double f_des, double f, double dt) const;
+  // @pre n is unit
+  Vec3 Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal, const Vec3& n, double f_des,
+              double f, double dt) const;
+  Vec3 Position(FingerLawState* s, const Vec3& goal, double dt) const;
+
+  const CompositeConfig& config() const { return config_; }
+
+ private:
+  Vec3 ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f, double dt) const;
+  void BoundLead(FingerLawState* s, const Vec3& tip) const;
+  CompositeConfig config_;
+};
+
+}  // namespace inhand

@@ -1,0 +1,52 @@
+#include "core/control/finger_ik.h"
+
+#include <algorithm>
+
+namespace inhand {
+
+IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
+                         const FingerJoints& posture) const {
+  const FingerJoints lo = model_->Lower(f), hi = model_->Upper(f);
+  const FingerJoints start = seed.cwiseMax(lo).cwiseMin(hi);
+  FingerJoints q = start;
+  const double lambda2 = config_.damping * config_.damping;
+  IkResult out;
+  Vec3 p;
+  TipJacobian J;
+  for (int it = 0; it < config_.max_iterations; ++it) {
+    model_->TipPositionAndJacobian(f, q, &p, &J);
+    const Vec3 e = target - p;
+    out.residual = e.norm();
+    if (out.residual < config_.tolerance) break;
+    // joints on a limit and pushed outwards leave the active set, then solve again
+    Eigen::Matrix<double, kJointsPerFinger, 1> active = FingerJoints::Ones();
+    FingerJoints dq;
+    for (int pass = 0; pass < 2; ++pass) {
+      const TipJacobian Ja = J * active.asDiagonal();
+      const Eigen::Matrix3d A = Ja * Ja.transpose() + lambda2 * Eigen::Matrix3d::Identity();
+      const Eigen::Matrix<double, kJointsPerFinger, 3> Jp =
+          Ja.transpose() * A.ldlt().solve(Eigen::Matrix3d::Identity());
+      const Eigen::Matrix4d N = Eigen::Matrix4d::Identity() - Jp * Ja;
+      dq = Jp * e + N * (active.asDiagonal() * (config_.null_gain * (posture - q)));
+      bool changed = false;
+      for (int j = 0; j < kJointsPerFinger; ++j) {
+        const bool blocked = (q[j] <= lo[j] && dq[j] < 0) || (q[j] >= hi[j] && dq[j] > 0);
+        if (blocked && active[j] > 0) {
+          active[j] = 0;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    q = (q + active.asDiagonal() * dq).cwiseMax(lo).cwiseMin(hi);
+  }
+  // bound the jump from the seed, then report where that leaves the tip
+  const double step = config_.max_joint_step;
+  q = start + (q - start).cwiseMax(-step).cwiseMin(step);
+  out.q = q;
+  out.residual = (target - model_->TipPosition(f, q)).norm();
+  out.converged = out.residual <= config_.tolerance;
+  return out;
+}
+
+}  // namespace inhand

@@ -1,0 +1,63 @@
+#include "core/control/force_planner.h"
+
+#include <algorithm>
+
+namespace inhand {
+
+ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts) const {
+  ForcePlan plan;
+  const int n = static_cast<int>(contacts.size());
+  plan.direction.assign(n, Vec3::Zero());
+  plan.magnitude.assign(n, 0.0);
+  std::vector<int> balancing;
+  for (int i = 0; i < n; ++i)
+    if (contacts[i].fixed_force < 0) balancing.push_back(i);
+  const int m = static_cast<int>(balancing.size());
+  if (m < 2) {
+    for (int i = 0; i < n; ++i) plan.magnitude[i] = std::max(0.0, contacts[i].fixed_force);
+    return plan;
+  }
+  for (int i : balancing) plan.centroid += contacts[i].point;
+  plan.centroid /= m;
+
+  std::vector<double> dist(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = plan.centroid - contacts[i].point;
+    dist[i] = d.norm();
+    plan.direction[i] = dist[i] > 1e-9 ? Vec3(d / dist[i]) : Vec3::Zero();
+  }
+  double mean = 0, least = 1e300;
+  for (int i : balancing) {
+    mean += dist[i] / m;
+    least = std::min(least, dist[i]);
+  }
+  if (mean < 1e-9) return plan;
+  // reference in the null space of the direction matrix, scaled to the grip levels
+  const double alpha = std::max(config_.grip_force / mean,
+                                least > 1e-9 ? config_.min_force / least : 0.0);
+
+  // balance the fixed forces: δ = -(UᵀU + λI)⁻¹ Uᵀ b
+  Vec3 b = Vec3::Zero();
+  for (int i = 0; i < n; ++i)
+    if (contacts[i].fixed_force >= 0) b += contacts[i].fixed_force * plan.direction[i];
+  Eigen::MatrixXd U(3, m);
+  for (int k = 0; k < m; ++k) U.col(k) = plan.direction[balancing[k]];
+  const Eigen::MatrixXd A =
+      U.transpose() * U + config_.regularization * Eigen::MatrixXd::Identity(m, m);
+  const Eigen::VectorXd delta = -A.ldlt().solve(U.transpose() * b);
+
+  for (int k = 0; k < m; ++k) {
+    const int i = balancing[k];
+    plan.magnitude[i] = std::max(config_.min_force, alpha * dist[i] + delta[k]);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (contacts[i].fixed_force >= 0) plan.magnitude[i] = contacts[i].fixed_force;
+    const Vec3 f = plan.magnitude[i] * plan.direction[i];
+    plan.resultant_force += f;
+    plan.resultant_moment += (contacts[i].point - plan.centroid).cross(f);
+  }
+  plan.valid = true;
+  return plan;
+}
+
+}  // namespace inhand
