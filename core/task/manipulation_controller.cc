@@ -1,0 +1,447 @@
+#include "core/task/manipulation_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inhand {
+namespace {
+
+constexpr std::array<bool, kNumFingers> kAll = {true, true, true, true};
+
+}  // namespace
+
+ManipulationController::ManipulationController(const HandModel& model,
+                                               const ManipulationConfig& config)
+    : local_(model, config.local), config_(config), model_(&model) {}
+
+void ManipulationController::Reset(const SensorFrame& first) {
+  local_.Reset(first);
+  if (config_.grasp.has_posture) local_.SetPosture(config_.grasp.posture);
+  phase_ = kPhaseApproach;
+  phase_t_ = task_t_ = action_t_ = first.t;
+  stable_since_ = settle_since_ = -1.0;
+  task_index_ = 0;
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& p : config_.grasp.points) centroid += p / kNumFingers;
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const Vec3& p = config_.grasp.points[i];
+    const Vec3 out = (p - centroid).norm() > 1e-9 ? Vec3((p - centroid).normalized()) : Vec3::Zero();
+    primitive_[i] = std::make_unique<FingerPositionControl>(p + config_.grasp.standoff * out,
+                                                            false, config_.convergence);
+    pre_approach_[i] = true;
+    replanning_[i] = false;
+    lost_since_[i] = -1.0;
+    nominal_tip_[i] = last_contact_tip_[i] = p;
+  }
+  object_.reset();
+  motion_base_rotation_ = motion_base_translation_ = Vec3::Zero();
+  has_pose_ = false;
+  pose_stamp_ = -1.0;
+  regrasp_active_ = false;
+  last_ = LocalOutput{};
+  reset_ = true;
+}
+
+void ManipulationController::UpdatePose(const SensorFrame& frame) {
+  if (!frame.object.valid || frame.object.stamp == pose_stamp_) return;
+  const Pose& z = frame.object.pose;
+  if (!has_pose_ || config_.pose_filter_time <= 0) {
+    pose_ = z;
+  } else {
+    const double a =
+        1.0 - std::exp(-std::max(0.0, frame.object.stamp - pose_stamp_) / config_.pose_filter_time);
+    const Quat q = Quat(pose_.linear()).slerp(a, Quat(z.linear()));
+    pose_.translation() += a * (z.translation() - pose_.translation());
+    pose_.linear() = q.normalized().toRotationMatrix();
+  }
+  has_pose_ = true;
+  pose_stamp_ = frame.object.stamp;
+}
+
+FingerView ManipulationController::View(const SensorFrame& frame, Finger f) const {
+  const int i = Index(f);
+  FingerView v;
+  v.t = frame.t;
+  v.tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+  v.tactile = frame.tactile[i];
+  v.force_desired = last_.finger[i].force_desired;
+  v.direction = last_.finger[i].direction;
+  return v;
+}
+
+std::unique_ptr<FingerPrimitive> ManipulationController::Grip(bool manipulating) const {
+  return std::make_unique<FingerCompositeControl>(-1.0, manipulating, config_.convergence);
+}
+
+void ManipulationController::SetManipulating(const std::array<bool, kNumFingers>& fingers) {
+  for (int i = 0; i < kNumFingers; ++i) {
+    if (auto* c = dynamic_cast<FingerCompositeControl*>(primitive_[i].get()))
+      c->set_manipulating(fingers[i]);
+  }
+}
+
+void ManipulationController::StepGrasp(const SensorFrame& frame) {
+  int touched = 0;
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    if (pre_approach_[i] && (primitive_[i]->Converged() || frame.tactile[i].in_contact)) {
+      // from the pre-point straight at the set point, on through it until the touch
+      const Vec3& p = config_.grasp.points[i];
+      const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+      primitive_[i] = std::make_unique<FingerCompositeControl>(
+          p, p - tip, config_.grasp.overshoot, -1.0, false, config_.convergence);
+      pre_approach_[i] = false;
+    }
+    const auto* c = dynamic_cast<const FingerCompositeControl*>(primitive_[i].get());
+    if (c && c->touched()) ++touched;
+  }
+  phase_ = touched == 0 ? kPhaseApproach : touched < kNumFingers ? kPhaseContact : kPhaseGrasp;
+  if (phase_ != kPhaseGrasp) return;
+  const bool stable = std::all_of(primitive_.begin(), primitive_.end(),
+                                  [](const auto& p) { return p->Converged(); });
+  if (!stable) {
+    stable_since_ = -1.0;
+    return;
+  }
+  if (stable_since_ < 0) stable_since_ = frame.t;
+  if (frame.t - stable_since_ >= config_.grasp.stable_time) {
+    phase_ = kPhaseReleaseRequested;
+    phase_t_ = frame.t;
+  }
+}
+
+void ManipulationController::FinishMotion() {
+  if (!object_) return;
+  reference_ = object_->last_target();
+  Vec3 r, p;
+  object_->Desired(&r, &p);
+  motion_base_rotation_ += r;
+  motion_base_translation_ += p;
+  object_.reset();
+}
+
+void ManipulationController::NextTask(const SensorFrame& frame) {
+  FinishMotion();
+  regrasp_active_ = false;
+  ++task_index_;
+  StartTask(frame);
+}
+
+void ManipulationController::StartTask(const SensorFrame& frame) {
+  task_t_ = frame.t;
+  settle_since_ = -1.0;
+  // every task starts from a four-finger grip holding the set pose
+  for (int i = 0; i < kNumFingers; ++i)
+    if (!primitive_[i] || primitive_[i]->role() != FingerRole::kGrip) primitive_[i] = Grip(true);
+  SetManipulating(kAll);
+  object_.reset();
+  if (task_index_ >= config_.tasks.size()) {
+    phase_ = kPhaseEnd;
+    return;
+  }
+  const TaskSpec& s = config_.tasks[task_index_];
+  motion_base_rotation_ = motion_base_translation_ = Vec3::Zero();
+  phase_ = s.kind == TaskSpec::Kind::kHold ? kPhaseHold : kPhaseTask;
+  switch (s.kind) {
+    case TaskSpec::Kind::kHold:
+      break;
+    case TaskSpec::Kind::kManipulate: {
+      std::array<bool, kNumFingers> m{};
+      for (Finger f : s.fingers) m[Index(f)] = true;
+      SetManipulating(m);
+      object_ = std::make_unique<ObjectCompositeManipulation>(
+          ObjectMotionProfile(s.motion, s.interpolation), s.fingers);
+      object_->Start(reference_, frame.t);
+      break;
+    }
+    case TaskSpec::Kind::kRegrasp:
+      regrasp_ = RegraspPlanner(s.regrasp);
+      regrasp_.Start();
+      regrasp_active_ = true;
+      StartRegraspAction(frame);
+      break;
+    case TaskSpec::Kind::kCTask: {
+      if (!s.ctask.motion.empty()) {
+        std::set<Finger> fingers;
+        for (Finger f : kAllFingers)
+          for (const PTask& p : s.ctask.fingers[Index(f)])
+            if (p.manipulating) fingers.insert(f);
+        object_ = std::make_unique<ObjectCompositeManipulation>(
+            ObjectMotionProfile(s.ctask.motion, s.ctask.interpolation), fingers);
+        object_->Start(reference_, frame.t);
+      }
+      for (Finger f : kAllFingers) {
+        ptask_index_[Index(f)] = 0;
+        if (!s.ctask.fingers[Index(f)].empty()) StartPTask(frame, f);
+      }
+      break;
+    }
+  }
+}
+
+void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
+  const TaskSpec& s = config_.tasks[task_index_];
+  const RegraspAction& a = regrasp_.action();
+  action_t_ = frame.t;
+  std::array<bool, kNumFingers> holding{};
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+    if (i == a.explorer && a.kind == ActionKind::kExplore) {
+      // touch with the small force where it is
+      primitive_[i] =
+          std::make_unique<FingerHybridControl>(tip, config_.explore_force, config_.convergence);
+    } else if (i == a.explorer && a.kind == ActionKind::kRotate) {
+      // slide back to the comfortable contact while the others rotate
+      primitive_[i] = std::make_unique<FingerHybridControl>(nominal_tip_[i], config_.explore_force,
+                                                            config_.convergence);
+    } else if (primitive_[i]->role() != FingerRole::kGrip) {
+      primitive_[i] = Grip(true);
+    }
+    holding[i] = primitive_[i]->role() == FingerRole::kGrip &&
+                 (a.kind != ActionKind::kRotate || a.rotating[i]);
+  }
+  SetManipulating(holding);
+  if (a.kind == ActionKind::kRotate) {
+    std::set<Finger> fingers;
+    for (Finger f : kAllFingers)
+      if (a.rotating[Index(f)]) fingers.insert(f);
+    object_ = std::make_unique<ObjectCompositeManipulation>(
+        ObjectMotionProfile({{s.step_rotation, Vec3::Zero(), s.step_duration}},
+                            Interpolation::kMinimumJerk),
+        fingers);
+    object_->Start(reference_, frame.t);
+  }
+}
+
+void ManipulationController::StepRegrasp(const SensorFrame& frame) {
+  const TaskSpec& s = config_.tasks[task_index_];
+  const RegraspAction& a = regrasp_.action();
+  RegraspEvents e;
+  if (a.explorer >= 0) {
+    const bool conv = primitive_[a.explorer]->Converged();
+    e.explorer_settled = conv;
+    e.explorer_at_goal = conv;
+    e.grip_settled = conv && primitive_[a.explorer]->role() == FingerRole::kGrip;
+  }
+  e.motion_done = object_ && object_->Done();
+  const double budget = s.action_timeout + (a.kind == ActionKind::kRotate ? s.step_duration : 0);
+  e.timeout = frame.t - action_t_ > budget;
+  if (!regrasp_.Update(e)) return;
+  if (a.kind == ActionKind::kRotate) FinishMotion();
+  if (regrasp_.done()) {
+    NextTask(frame);
+    return;
+  }
+  StartRegraspAction(frame);
+}
+
+void ManipulationController::StartPTask(const SensorFrame& frame, Finger f) {
+  const int i = Index(f);
+  const PTask& p = config_.tasks[task_index_].ctask.fingers[i][ptask_index_[i]];
+  ptask_t_[i] = frame.t;
+  const Vec3 goal = p.absolute ? p.point : Vec3(nominal_tip_[i] + p.point);
+  const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+  const ConvergenceConfig& c = config_.convergence;
+  switch (p.primitive) {
+    case kPrimitivePosition:
+      primitive_[i] =
+          std::make_unique<FingerPositionControl>(goal, p.transition == Transition::kContact, c);
+      break;
+    case kPrimitiveComposite:
+      if (p.entry.in_contact)
+        primitive_[i] = std::make_unique<FingerCompositeControl>(p.force, p.manipulating, c);
+      else
+        primitive_[i] = std::make_unique<FingerCompositeControl>(
+            goal, goal - tip, config_.grasp.overshoot, p.force, p.manipulating, c);
+      break;
+    case kPrimitiveHybrid:
+      primitive_[i] = std::make_unique<FingerHybridControl>(
+          goal, p.force < 0 ? config_.explore_force : p.force, c);
+      break;
+    default:
+      primitive_[i] = std::make_unique<FingerPositionControl>(tip, false, c);
+      break;
+  }
+}
+
+bool ManipulationController::PTaskDone(const SensorFrame& frame, Finger f) const {
+  const int i = Index(f);
+  const PTask& p = config_.tasks[task_index_].ctask.fingers[i][ptask_index_[i]];
+  const double elapsed = frame.t - ptask_t_[i];
+  if (p.transition != Transition::kTime && p.duration > 0 && elapsed >= p.duration) return true;
+  switch (p.transition) {
+    case Transition::kContact:
+      return frame.tactile[i].in_contact;
+    case Transition::kLostContact:
+      return !frame.tactile[i].in_contact;
+    case Transition::kReached:
+    case Transition::kForceSettled:
+      return primitive_[i]->Converged();
+    case Transition::kMotionDone:
+      return !object_ || object_->Done();
+    case Transition::kTime:
+      return elapsed >= p.duration;
+    case Transition::kNone:
+      return false;
+  }
+  return false;
+}
+
+void ManipulationController::StepCTask(const SensorFrame& frame) {
+  const CTask& task = config_.tasks[task_index_].ctask;
+  bool finished = true;
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const auto& seq = task.fingers[i];
+    if (ptask_index_[i] < seq.size() && PTaskDone(frame, f)) {
+      ++ptask_index_[i];
+      if (ptask_index_[i] < seq.size()) StartPTask(frame, f);
+    }
+    const bool runs_to_end =
+        ptask_index_[i] + 1 == seq.size() && seq.back().transition == Transition::kNone;
+    finished = finished && (ptask_index_[i] >= seq.size() || runs_to_end);
+  }
+  if (finished && (!object_ || object_->Done())) NextTask(frame);
+}
+
+void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const auto* c = dynamic_cast<const FingerCompositeControl*>(primitive_[i].get());
+    if (!c || replanning_[i] || !c->touched()) continue;
+    if (frame.tactile[i].in_contact) {
+      lost_since_[i] = -1.0;
+      last_contact_tip_[i] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+      continue;
+    }
+    if (lost_since_[i] < 0) lost_since_[i] = frame.t;
+    if (!config_.auto_replan || frame.t - lost_since_[i] < config_.replan_delay) continue;
+    // re-approach the last contact along the last force direction, then grip again
+    Vec3 dir = last_.finger[i].direction;
+    if (dir.isZero()) dir = last_contact_tip_[i] - model_->TipPosition(f, HandModel::Slice(frame.q, f));
+    primitive_[i] = std::make_unique<FingerCompositeControl>(
+        last_contact_tip_[i], dir, config_.grasp.overshoot, -1.0, false, config_.convergence);
+    replanning_[i] = true;
+    lost_since_[i] = -1.0;
+  }
+}
+
+void ManipulationController::StepTask(const SensorFrame& frame) {
+  CheckLostContacts(frame);
+  bool waiting = false;
+  for (int i = 0; i < kNumFingers; ++i) {
+    if (!replanning_[i]) continue;
+    if (primitive_[i]->Converged()) {
+      replanning_[i] = false;
+      primitive_[i] = Grip(true);
+    } else {
+      waiting = true;
+    }
+  }
+  if (waiting || phase_ == kPhaseEnd) return;
+  const TaskSpec& s = config_.tasks[task_index_];
+  switch (s.kind) {
+    case TaskSpec::Kind::kHold:
+      if (frame.t - task_t_ >= s.duration) NextTask(frame);
+      break;
+    case TaskSpec::Kind::kManipulate:
+      if (!object_->Done()) break;
+      if (settle_since_ < 0) settle_since_ = frame.t;
+      if (frame.t - settle_since_ >= s.settle) NextTask(frame);
+      break;
+    case TaskSpec::Kind::kRegrasp:
+      StepRegrasp(frame);
+      break;
+    case TaskSpec::Kind::kCTask:
+      StepCTask(frame);
+      break;
+  }
+}
+
+ControlCommand ManipulationController::Step(const SensorFrame& frame) {
+  if (!reset_) Reset(frame);
+  UpdatePose(frame);
+  switch (phase_) {
+    case kPhaseApproach:
+    case kPhaseContact:
+    case kPhaseGrasp:
+      StepGrasp(frame);
+      break;
+    case kPhaseReleaseRequested:
+      if (frame.t - phase_t_ >= config_.grasp.release_wait) {
+        // the object is the hand's: hold it where it is, fingers where they are comfortable
+        reference_ = pose_;
+        for (Finger f : kAllFingers)
+          nominal_tip_[Index(f)] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+        local_.SetPosture(frame.q);
+        StartTask(frame);
+      }
+      break;
+    default:
+      StepTask(frame);
+      break;
+  }
+
+  std::array<FingerAssignment, kNumFingers> assignment{};
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    if (primitive_[i]) assignment[i] = primitive_[i]->Assign(View(frame, f));
+  }
+  const bool released = phase_ >= kPhaseHold && has_pose_;
+  const bool paused = std::any_of(replanning_.begin(), replanning_.end(), [](bool b) { return b; });
+  ObjectTarget target;
+  if (released && object_) {
+    target = object_->Target(pose_, frame.t, paused);
+  } else if (released) {
+    target.active = true;
+    target.estimate = pose_;
+    target.target = target.previous = reference_;
+  }
+  last_ = local_.Step(frame, target, assignment);
+
+  ControlCommand cmd;
+  cmd.q_desired = last_.q_desired;
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    FingerStatus& st = cmd.finger[i];
+    if (!primitive_[i]) continue;
+    st.role = primitive_[i]->role();
+    st.primitive = assignment[i].law == FingerLaw::kPosition ? kPrimitivePosition
+                                                             : primitive_[i]->code();
+    if (assignment[i].law == FingerLaw::kPosition) st.role = FingerRole::kFree;
+    st.force_desired = last_.finger[i].force_desired;
+  }
+  cmd.task_phase = paused && phase_ >= kPhaseHold ? kPhaseReplan : phase_;
+  cmd.task_state = regrasp_state();
+  cmd.release_object = phase_ >= kPhaseReleaseRequested;
+  if (object_) {
+    Vec3 r, p;
+    object_->Desired(&r, &p);
+    cmd.motion_active = !object_->Done();
+    cmd.motion_rotation = motion_base_rotation_ + r;
+    cmd.motion_translation = motion_base_translation_ + p;
+  } else {
+    cmd.motion_rotation = motion_base_rotation_;
+    cmd.motion_translation = motion_base_translation_;
+  }
+  cmd.target_valid = target.active;
+  cmd.target = target.target;
+  return cmd;
+}
+
+std::string ManipulationController::Describe() const {
+  std::string s(PhaseName(phase_));
+  if (phase_ == kPhaseTask || phase_ == kPhaseHold) {
+    const TaskSpec& t = config_.tasks[task_index_];
+    if (!t.name.empty()) s += ": " + t.name;
+    if (regrasp_active_) s += " [S" + std::to_string(regrasp_.state()) + ", " +
+                              std::string(regrasp_.action().name) + "]";
+  }
+  for (int i = 0; i < kNumFingers; ++i)
+    if (replanning_[i]) s += std::string(" (") + kFingerLetter[i] + " re-approaching)";
+  return s;
+}
+
+}  // namespace inhand

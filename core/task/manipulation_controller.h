@@ -1,0 +1,138 @@
+// ManipulationController: the task layer on top of the local manipulation controller. It runs
+// the human-robot statechart of paper Fig. 5 and then the scenario's tasks:
+//
+//   approach (finger position control to a pre-point, then towards the set contact point)
+//   -> contact (each finger switches to composite control on its first touch)
+//   -> grasp (all in composite control) -> stable grasp: release requested (kPhaseRelease...)
+//   -> hold the object at the set pose -> tasks, in order -> end (holding)
+//
+// Tasks: hold, manipulate (the object-centred composite action: a desired object motion with a
+// set of manipulating fingers), regrasp (the finger-gait FSM of Fig. 4, large-scale rotation by
+// repeated small steps) and ctask (a structural task: PTask sequences per finger + motion).
+// Auto-replan: a grip finger that loses contact unexpectedly (tactile) re-approaches its last
+// contact and grips again while the others hold; motion and FSM wait for it.
+// Decisions come from SensorFrame events (contact, force settled, goal reached, motion done);
+// timeouts only guard against waiting forever.
+//
+// inputs: SensorFrame. outputs: ControlCommand (q_desired, roles, primitives, desired forces,
+// phase, FSM state, desired motion, target pose). Sees the HandModel and the frame only.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "core/control/local_controller.h"
+#include "core/task/controller.h"
+#include "core/task/primitives.h"
+#include "core/task/regrasp_planner.h"
+#include "core/task/task_description.h"
+
+namespace inhand {
+
+struct GraspConfig {
+  std::array<Vec3, kNumFingers> points{};  // set fingertip-centre contact points, palm frame
+  double standoff = 0.02;        // pre-point distance outwards from the points' centroid [m]
+  double overshoot = 0.015;      // approach aims this far beyond the set point [m]
+  double stable_time = 0.3;      // forces within tolerance this long: stable grasp [s]
+  double release_wait = 0.4;     // after requesting release, before holding [s]
+  double timeout = 4.0;          // approach + grasp give up after this; holds where it is [s]
+  bool has_posture = false;
+  JointVector posture = JointVector::Zero();  // IK null-space posture during the approach
+};
+
+struct TaskSpec {
+  enum class Kind { kHold, kManipulate, kRegrasp, kCTask };
+  Kind kind = Kind::kHold;
+  std::string name;
+  double duration = 1.0;                 // hold [s]
+  // manipulate
+  std::vector<MotionWaypoint> motion;
+  Interpolation interpolation = Interpolation::kMinimumJerk;
+  std::set<Finger> fingers = {Finger::kThumb, Finger::kFore, Finger::kMiddle, Finger::kRing};
+  double settle = 0.5;                   // hold after the motion [s]
+  // regrasp
+  RegraspConfig regrasp;
+  Vec3 step_rotation = Vec3(0.17, 0, 0);  // object rotation per rotate action, palm axes [rad]
+  double step_duration = 1.0;            // [s]
+  double action_timeout = 3.0;           // a guard gives up waiting after this [s]
+  // ctask
+  CTask ctask;
+};
+
+struct ManipulationConfig {
+  LocalControllerConfig local;
+  ConvergenceConfig convergence;
+  GraspConfig grasp;
+  double pose_filter_time = 0.03;  // vision low-pass time constant [s]
+  double explore_force = 0.1;      // exploration finger's contact force [N]
+  bool auto_replan = true;
+  double replan_delay = 0.06;      // contact lost this long: replan [s]
+  std::vector<TaskSpec> tasks;
+};
+
+class ManipulationController final : public Controller {
+ public:
+  ManipulationController(const HandModel& model, const ManipulationConfig& config);
+
+  void Reset(const SensorFrame& first) override;
+  ControlCommand Step(const SensorFrame& frame) override;
+  bool Done() const override { return phase_ == kPhaseEnd; }
+  std::string Describe() const override;
+
+  int phase() const { return phase_; }
+  int regrasp_state() const { return regrasp_active_ ? regrasp_.state() : kStateNone; }
+  const RegraspPlanner& regrasp() const { return regrasp_; }
+  const Pose& filtered_pose() const { return pose_; }
+
+ private:
+  void UpdatePose(const SensorFrame& frame);
+  FingerView View(const SensorFrame& frame, Finger f) const;
+  void StepGrasp(const SensorFrame& frame);
+  void StartTask(const SensorFrame& frame);
+  void StepTask(const SensorFrame& frame);
+  void StartRegraspAction(const SensorFrame& frame);
+  void StepRegrasp(const SensorFrame& frame);
+  void StartPTask(const SensorFrame& frame, Finger f);
+  void StepCTask(const SensorFrame& frame);
+  bool PTaskDone(const SensorFrame& frame, Finger f) const;
+  void CheckLostContacts(const SensorFrame& frame);
+  std::unique_ptr<FingerPrimitive> Grip(bool manipulating) const;
+  // grip fingers in `fingers` follow the object motion (or hold the set pose); others do not
+  void SetManipulating(const std::array<bool, kNumFingers>& fingers);
+  void FinishMotion();
+  void NextTask(const SensorFrame& frame);
+
+  LocalManipulationController local_;
+  ManipulationConfig config_;
+  const HandModel* model_;
+
+  int phase_ = kPhaseIdle;
+  double phase_t_ = 0.0, task_t_ = 0.0, action_t_ = 0.0, stable_since_ = -1.0,
+         settle_since_ = -1.0;
+  size_t task_index_ = 0;
+  std::array<std::unique_ptr<FingerPrimitive>, kNumFingers> primitive_;
+  std::array<bool, kNumFingers> pre_approach_{};   // still moving to the pre-point
+  std::array<bool, kNumFingers> replanning_{};
+  std::array<double, kNumFingers> lost_since_{};
+  std::array<Vec3, kNumFingers> nominal_tip_{}, last_contact_tip_{};
+  std::unique_ptr<ObjectCompositeManipulation> object_;
+  Pose reference_ = Pose::Identity();  // the set pose the object is held at
+  Vec3 motion_base_rotation_ = Vec3::Zero(), motion_base_translation_ = Vec3::Zero();
+  // vision
+  Pose pose_ = Pose::Identity();
+  bool has_pose_ = false;
+  double pose_stamp_ = -1.0;
+  // regrasp
+  RegraspPlanner regrasp_;
+  bool regrasp_active_ = false;
+  // ctask
+  std::array<size_t, kNumFingers> ptask_index_{};
+  std::array<double, kNumFingers> ptask_t_{};
+  // last tick
+  LocalOutput last_;
+  bool reset_ = false;
+};
+
+}  // namespace inhand

@@ -1,0 +1,144 @@
+// DMPL, the dexterous manipulation primitives library (paper §III.A), as one family with a
+// common interface: every primitive has a code (core/task/phases.h), a role for the fingers it
+// drives and an event that says it has converged; the task layer (PTask, CTask, the regrasp
+// planner) only ever starts primitives and waits for their events.
+//
+//  FingerPositionControl      free motion of a fingertip to a point (no interaction)
+//  FingerCompositeControl     contact a point with a set (or planned) force; composite law
+//  FingerHybridControl        tangent-plane position + normal force: exploring the surface
+//  ObjectCompositeManipulation  the object-centred action: a desired object motion, carried
+//                             out by a set of manipulating fingers in composite control
+//
+// inputs per tick: FingerView (sensed tip, tactile, the force the local controller asked for).
+// outputs: the FingerAssignment for the local manipulation controller; Converged().
+#pragma once
+
+#include <memory>
+#include <set>
+#include <string>
+
+#include "core/control/local_controller.h"
+#include "core/task/phases.h"
+
+namespace inhand {
+
+// what a finger primitive may look at each tick
+struct FingerView {
+  double t = 0.0;
+  Vec3 tip = Vec3::Zero();            // measured fingertip centre, palm frame
+  TactileReading tactile;
+  double force_desired = 0.0;         // what the local controller asked for last tick [N]
+  Vec3 direction = Vec3::Zero();      // its last force direction (unit or zero)
+};
+
+struct ConvergenceConfig {
+  double position_tolerance = 0.002;  // [m]
+  double force_tolerance = 0.25;      // |f - f_des| / f_des [-]
+  double force_tolerance_abs = 0.03;  // ... or this absolute band [N], whichever is larger
+  double dwell = 0.1;                 // the condition must hold this long [s]
+};
+
+class Primitive {
+ public:
+  virtual ~Primitive() = default;
+  virtual int code() const = 0;
+  virtual std::string Describe() const = 0;
+};
+
+class FingerPrimitive : public Primitive {
+ public:
+  explicit FingerPrimitive(const ConvergenceConfig& c) : convergence_(c) {}
+  virtual FingerRole role() const = 0;
+  // the law for this tick; updates the convergence event
+  virtual FingerAssignment Assign(const FingerView& v) = 0;
+  bool Converged() const { return converged_; }
+
+ protected:
+  // true once `condition` has held for the dwell time
+  void Track(bool condition, double t);
+  bool ForceSettled(const FingerView& v) const;
+  ConvergenceConfig convergence_;
+
+ private:
+  double since_ = -1.0;
+  bool converged_ = false;
+};
+
+class FingerPositionControl final : public FingerPrimitive {
+ public:
+  // stop_on_contact: converge at the first touch (approach) instead of at the goal
+  FingerPositionControl(const Vec3& goal, bool stop_on_contact, const ConvergenceConfig& c)
+      : FingerPrimitive(c), goal_(goal), stop_on_contact_(stop_on_contact) {}
+  int code() const override { return kPrimitivePosition; }
+  std::string Describe() const override;
+  FingerRole role() const override { return FingerRole::kFree; }
+  FingerAssignment Assign(const FingerView& v) override;
+
+ private:
+  Vec3 goal_;
+  bool stop_on_contact_;
+};
+
+class FingerCompositeControl final : public FingerPrimitive {
+ public:
+  // force < 0: planned by the force planner. Without a point the finger starts in contact;
+  // with one it moves there (through it by `overshoot` along the approach) until it touches.
+  FingerCompositeControl(double force, bool manipulating, const ConvergenceConfig& c)
+      : FingerPrimitive(c), force_(force), manipulating_(manipulating) {}
+  FingerCompositeControl(const Vec3& point, const Vec3& approach, double overshoot, double force,
+                         bool manipulating, const ConvergenceConfig& c);
+  int code() const override { return kPrimitiveComposite; }
+  std::string Describe() const override;
+  FingerRole role() const override { return FingerRole::kGrip; }
+  FingerAssignment Assign(const FingerView& v) override;
+  bool touched() const { return touched_; }
+  void set_manipulating(bool m) { manipulating_ = m; }
+
+ private:
+  double force_;
+  bool manipulating_;
+  bool has_point_ = false, touched_ = true;
+  Vec3 point_ = Vec3::Zero();
+};
+
+class FingerHybridControl final : public FingerPrimitive {
+ public:
+  FingerHybridControl(const Vec3& goal, double force, const ConvergenceConfig& c)
+      : FingerPrimitive(c), goal_(goal), force_(force) {}
+  int code() const override { return kPrimitiveHybrid; }
+  std::string Describe() const override;
+  FingerRole role() const override { return FingerRole::kExplore; }
+  FingerAssignment Assign(const FingerView& v) override;
+  void set_goal(const Vec3& g) { goal_ = g; }
+
+ private:
+  Vec3 goal_;
+  double force_;
+};
+
+class ObjectCompositeManipulation final : public Primitive {
+ public:
+  ObjectCompositeManipulation(ObjectMotionProfile profile, std::set<Finger> fingers)
+      : profile_(std::move(profile)), fingers_(std::move(fingers)) {}
+  int code() const override { return kPrimitiveComposite; }
+  std::string Describe() const override;
+  // O0: the pose the motion is relative to
+  void Start(const Pose& O0, double t);
+  // O'(t) and O'(t - dt) for the position planner; `paused` time does not advance the motion
+  ObjectTarget Target(const Pose& estimate, double t, bool paused);
+  bool Done() const { return started_ && elapsed_ >= profile_.duration(); }
+  const std::set<Finger>& fingers() const { return fingers_; }
+  // desired motion since Start (rotation vector, translation; palm frame)
+  void Desired(Vec3* rotation, Vec3* translation) const;
+  const Pose& start() const { return O0_; }
+  const Pose& last_target() const { return last_target_; }
+
+ private:
+  ObjectMotionProfile profile_;
+  std::set<Finger> fingers_;
+  Pose O0_ = Pose::Identity(), last_target_ = Pose::Identity();
+  double last_t_ = 0.0, elapsed_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace inhand

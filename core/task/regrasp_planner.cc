@@ -1,0 +1,105 @@
+#include "core/task/regrasp_planner.h"
+
+namespace inhand {
+namespace {
+
+RegraspAction Make(int id, std::string_view name, ActionKind kind, int entry, int output,
+                   Finger explorer) {
+  RegraspAction a;
+  a.id = id;
+  a.name = name;
+  a.kind = kind;
+  a.entry = entry;
+  a.output = output;
+  a.explorer = id == 1 ? -1 : Index(explorer);
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const bool exploring = i == a.explorer && kind != ActionKind::kGrip;
+    a.during[i] = {true, exploring ? FingerRole::kExplore : FingerRole::kGrip};
+    a.rotating[i] = kind == ActionKind::kRotate && i != a.explorer;
+  }
+  return a;
+}
+
+}  // namespace
+
+const std::array<RegraspAction, 13>& RegraspActions() {
+  using enum ActionKind;
+  constexpr Finger T = Finger::kThumb, F = Finger::kFore, M = Finger::kMiddle,
+                   R = Finger::kRing;
+  static const std::array<RegraspAction, 13> table = {
+      Make(1, "A1 TFMR Rotate", kRotate, kStateS1, kStateS1, T),
+      Make(2, "A2 TFM Rotate", kRotate, kStateS2, kStateS2, R),
+      Make(3, "A3 R Grip", kGrip, kStateS2, kStateS1, R),
+      Make(4, "A4 R Exploration", kExplore, kStateS1, kStateS2, R),
+      Make(5, "A5 TFR Rotate", kRotate, kStateS3, kStateS3, M),
+      Make(6, "A6 M Grip", kGrip, kStateS3, kStateS1, M),
+      Make(7, "A7 M Exploration", kExplore, kStateS1, kStateS3, M),
+      Make(8, "A8 TMR Rotate", kRotate, kStateS4, kStateS4, F),
+      Make(9, "A9 F Grip", kGrip, kStateS4, kStateS1, F),
+      Make(10, "A10 F Exploration", kExplore, kStateS1, kStateS4, F),
+      Make(11, "A11 FMR Rotate", kRotate, kStateS5, kStateS5, T),
+      Make(12, "A12 T Grip", kGrip, kStateS5, kStateS1, T),
+      Make(13, "A13 T Exploration", kExplore, kStateS1, kStateS5, T),
+  };
+  return table;
+}
+
+int ExplorerOf(int state) {
+  switch (state) {
+    case kStateS2:
+      return Index(Finger::kRing);
+    case kStateS3:
+      return Index(Finger::kMiddle);
+    case kStateS4:
+      return Index(Finger::kFore);
+    case kStateS5:
+      return Index(Finger::kThumb);
+    default:
+      return -1;
+  }
+}
+
+void RegraspPlanner::Start() {
+  plan_.clear();
+  // per explorer in the order R, M, F, T: (A1), exploration, rotation, grip
+  constexpr std::array<std::array<int, 3>, 4> kSteps = {{{4, 2, 3}, {7, 5, 6}, {10, 8, 9},
+                                                         {13, 11, 12}}};
+  for (int c = 0; c < config_.cycles; ++c) {
+    for (const auto& s : kSteps) {
+      if (config_.rotate_in_s1) plan_.push_back(1);
+      plan_.insert(plan_.end(), s.begin(), s.end());
+    }
+  }
+  step_ = 0;
+  state_ = kStateS1;
+  visited_ = {kStateS1};
+  done_ = plan_.empty();
+}
+
+bool RegraspPlanner::Update(const RegraspEvents& e) {
+  if (done_) return false;
+  const RegraspAction& a = action();
+  bool guard = false;
+  switch (a.kind) {
+    case ActionKind::kExplore:
+      guard = e.explorer_settled || e.timeout;
+      break;
+    case ActionKind::kRotate:
+      guard = e.motion_done && (a.explorer < 0 || e.explorer_at_goal || e.timeout);
+      break;
+    case ActionKind::kGrip:
+      guard = e.grip_settled || e.timeout;
+      break;
+  }
+  if (!guard) return false;
+  if (a.output != state_) visited_.push_back(a.output);
+  state_ = a.output;
+  if (++step_ >= plan_.size()) {
+    done_ = true;
+    step_ = plan_.size() - 1;
+  }
+  return true;
+}
+
+}  // namespace inhand

@@ -1,0 +1,78 @@
+// RegraspPlanner: the global finger-gait planner of paper §II.C, Fig. 4, as a finite state
+// machine over the discrete grasp states S1..S5 with the actions A1..A13 by their paper names.
+// Three grip fingers rotate the object a small step while the fourth explores back to its
+// comfortable contact with a small force; then it grips again. Roles rotate R, M, F, T, and
+// every change of finger roles passes through S1 (all four grip).
+//
+// One cycle: S1 -A4-> S2 -A2-> S2 -A3-> S1 -A7-> S3 -A5-> S3 -A6-> S1 -A10-> S4 -A8-> S4
+//            -A9-> S1 -A13-> S5 -A11-> S5 -A12-> S1   (optionally A1, TFMR Rotate, in S1 first)
+//
+// inputs: RegraspEvents (abstract events computed from the SensorFrame by the task layer).
+// outputs: the current state and action; the action says which finger explores, which fingers
+// rotate the object and the FIstate of every finger. Pure logic: no sensing, no clock.
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "core/task/task_description.h"
+
+namespace inhand {
+
+enum class ActionKind { kRotate, kGrip, kExplore };
+
+struct RegraspAction {
+  int id = 0;              // 1..13 (A1..A13)
+  std::string_view name;   // "A4 R Exploration"
+  ActionKind kind = ActionKind::kRotate;
+  int entry = kStateS1, output = kStateS1;
+  int explorer = -1;       // finger index exploring during / switched by the action; -1: none
+  std::array<bool, kNumFingers> rotating{};  // fingers that move the object
+  std::array<FIstate, kNumFingers> during{};
+};
+
+// the paper's action table, A1..A13 (index id - 1)
+const std::array<RegraspAction, 13>& RegraspActions();
+// the exploring finger of a state (S2: R, S3: M, S4: F, S5: T), -1 for S1
+int ExplorerOf(int state);
+
+struct RegraspEvents {
+  bool explorer_settled = false;  // the explorer touches with its small force
+  bool explorer_at_goal = false;  // ... and has slid back to its comfortable contact
+  bool grip_settled = false;      // the re-gripping finger holds its planned force
+  bool motion_done = false;       // the rotation step is finished
+  bool timeout = false;           // the action ran past its time budget
+};
+
+struct RegraspConfig {
+  int cycles = 1;             // full R, M, F, T cycles
+  bool rotate_in_s1 = false;  // A1 (TFMR Rotate) in S1 before each exploration
+};
+
+class RegraspPlanner {
+ public:
+  explicit RegraspPlanner(const RegraspConfig& config = {}) : config_(config) {}
+
+  void Start();
+  // advances on the current action's guard; true when the action changed (or the plan ended)
+  bool Update(const RegraspEvents& e);
+
+  bool done() const { return done_; }
+  int state() const { return state_; }
+  const RegraspAction& action() const { return RegraspActions()[plan_[step_] - 1]; }
+  // the states visited so far, S1 first (Fig. 10's sequence)
+  const std::vector<int>& visited() const { return visited_; }
+  // the action ids of one full plan, in order
+  const std::vector<int>& plan() const { return plan_; }
+
+ private:
+  RegraspConfig config_;
+  std::vector<int> plan_;
+  std::vector<int> visited_;
+  size_t step_ = 0;
+  int state_ = kStateS1;
+  bool done_ = false;
+};
+
+}  // namespace inhand
