@@ -1,0 +1,277 @@
+#include "render/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <tuple>
+
+#include "core/common/types.h"
+
+namespace inhand {
+namespace {
+
+using plot::Axes;
+using plot::Color;
+using plot::Figure;
+using plot::Phase;
+using plot::Series;
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr char kAxisName[3] = {'x', 'y', 'z'};
+const Color kBlack{0.1, 0.1, 0.1};
+const Color kGrey{0.55, 0.55, 0.55};
+const std::string kTimeLabel = "time [s]";
+
+// a run of rows over which a code column holds one value
+struct Run {
+  double t0, t1;
+  int value;
+};
+
+bool HasAll(const TraceTable& t, const std::vector<std::string>& names) {
+  return std::all_of(names.begin(), names.end(), [&](const auto& n) { return t.Has(n); });
+}
+
+bool AllZero(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0 || std::isnan(x); });
+}
+
+std::vector<double> Scaled(const std::vector<double>& v, double k) {
+  std::vector<double> out(v.size());
+  std::transform(v.begin(), v.end(), out.begin(), [k](double x) { return k * x; });
+  return out;
+}
+
+std::string Col(char finger, const std::string& what) {
+  return std::string("finger/") + finger + "/" + what;
+}
+
+std::vector<Run> Runs(const std::vector<double>& time, const std::vector<double>& code) {
+  std::vector<Run> runs;
+  for (size_t i = 0; i < code.size(); ++i) {
+    const int v = static_cast<int>(std::lround(std::isnan(code[i]) ? 0.0 : code[i]));
+    const double t_end = i + 1 < time.size() ? time[i + 1] : time[i];
+    if (!runs.empty() && runs.back().value == v)
+      runs.back().t1 = t_end;
+    else
+      runs.push_back({time[i], t_end, v});
+  }
+  return runs;
+}
+
+// shaded bands for the rows where `code` is non-zero; label(value) names each band
+template <typename LabelFn>
+std::vector<Phase> PhasesOf(const TraceTable& t, const std::string& column, LabelFn label) {
+  std::vector<Phase> phases;
+  for (const Run& r : Runs(t.time(), t.Column(column)))
+    if (r.value != 0) phases.push_back({r.t0, r.t1, label(r.value), plot::PaletteColor(r.value)});
+  return phases;
+}
+
+Series Line(const TraceTable& t, const std::string& column, std::string label, Color color,
+            double scale = 1.0, bool dashed = false, double width = 1.5) {
+  return Series{std::move(label), t.time(), Scaled(t.Column(column), scale), color, width, dashed};
+}
+
+// figures stacked in one column share the time axis: label only the bottom one
+Figure Stacked(std::string title, std::vector<Axes> axes, double row_height) {
+  for (size_t i = 0; i + 1 < axes.size(); ++i) axes[i].xlabel.clear();
+  Figure f;
+  f.title = std::move(title);
+  f.rows = static_cast<int>(axes.size());
+  f.cols = 1;
+  f.height = 30.0 + row_height * f.rows;
+  f.axes = std::move(axes);
+  return f;
+}
+
+using Builder = std::string (*)(const TraceTable&, Figure*);  // returns "" or why skipped
+
+std::string Fig8aRotation(const TraceTable& t, Figure* fig) {
+  std::vector<std::string> need;
+  for (char a : kAxisName) {
+    need.push_back(std::string("obj/true/rel_rot/") + a);
+    need.push_back(std::string("task/des_rot/") + a);
+  }
+  if (!HasAll(t, need)) return "no obj/true/rel_rot or task/des_rot columns";
+  if (t.Has("task/motion_active") && AllZero(t.Column("task/motion_active")))
+    return "no object motion was ever active";
+  // the axis that moved most, by the desired motion
+  int axis = -1;
+  double most = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    for (double v : t.Column(std::string("task/des_rot/") + kAxisName[k])) {
+      if (std::abs(v) > most) {
+        most = std::abs(v);
+        axis = k;
+      }
+    }
+  }
+  if (axis < 0) return "the desired rotation is zero throughout";
+  const char a = kAxisName[axis];
+  Axes ax;
+  ax.title = std::string("rotation about the palm ") + a + " axis";
+  ax.xlabel = kTimeLabel;
+  ax.ylabel = "rotation [deg]";
+  if (t.Has("task/motion_active"))
+    ax.phases = PhasesOf(t, "task/motion_active", [](int) { return std::string("motion"); });
+  ax.series.push_back(
+      Line(t, std::string("task/des_rot/") + a, "desired", kBlack, kRadToDeg, true));
+  ax.series.push_back(Line(t, std::string("obj/true/rel_rot/") + a, "actual (true)",
+                           plot::PaletteColor(0), kRadToDeg));
+  *fig = Stacked("Fig. 8a: object rotation", {ax}, 360.0);
+  return "";
+}
+
+std::string Fig8bPosition(const TraceTable& t, Figure* fig) {
+  std::vector<Axes> axes;
+  for (char a : kAxisName) {
+    const std::string est = std::string("obj/est/pos/") + a;
+    const std::string tru = std::string("obj/true/pos/") + a;
+    if (!t.Has(est) || !t.Has(tru)) return "no obj/est/pos or obj/true/pos columns";
+    Axes ax;
+    ax.xlabel = kTimeLabel;
+    ax.ylabel = std::string(1, a) + " [mm]";
+    ax.series.push_back(Line(t, est, "estimate (vision)", kGrey, 1e3, false, 0.8));
+    ax.series.push_back(Line(t, tru, "true", plot::PaletteColor(0), 1e3));
+    ax.legend = axes.empty();
+    axes.push_back(std::move(ax));
+  }
+  *fig = Stacked("Fig. 8b: object position, estimated and true", std::move(axes), 170.0);
+  return "";
+}
+
+std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig) {
+  std::vector<Axes> axes;
+  for (char f : kFingerLetter) {
+    const std::string role = Col(f, "role");
+    if (!t.Has(role)) continue;
+    const auto& r = t.Column(role);
+    if (std::none_of(r.begin(), r.end(), [](double v) { return std::lround(v) == 2; })) continue;
+    if (!HasAll(t, {Col(f, "force_true"), Col(f, "force"), Col(f, "force_des")}))
+      return std::string("finger ") + f + " explores but has no force columns";
+    Axes ax;
+    ax.title = std::string("finger ") + f;
+    ax.xlabel = kTimeLabel;
+    ax.ylabel = "normal force [N]";
+    // shade where this finger explores
+    for (const Run& run : Runs(t.time(), r))
+      if (run.value == 2) ax.phases.push_back({run.t0, run.t1, "explore", plot::PaletteColor(2)});
+    ax.series.push_back(Line(t, Col(f, "force"), "sensed", kGrey, 1.0, false, 0.8));
+    ax.series.push_back(Line(t, Col(f, "force_true"), "true", plot::PaletteColor(0)));
+    ax.series.push_back(Line(t, Col(f, "force_des"), "desired", kBlack, 1.0, true));
+    axes.push_back(std::move(ax));
+  }
+  if (axes.empty()) return "no finger ever had the explore role";
+  *fig = Stacked("Fig. 9: contact force of the exploring finger", std::move(axes), 220.0);
+  return "";
+}
+
+std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig) {
+  if (!t.Has("task/state")) return "no task/state column";
+  if (AllZero(t.Column("task/state"))) return "the regrasp planner never ran (task/state = 0)";
+  const std::vector<Phase> phases =
+      PhasesOf(t, "task/state", [](int v) { return "S" + std::to_string(v); });
+  std::vector<Axes> axes;
+  for (char f : kFingerLetter) {
+    if (!HasAll(t, {Col(f, "force_true"), Col(f, "force_des")}))
+      return std::string("no force columns for finger ") + f;
+    Axes ax;
+    ax.title = std::string("finger ") + f;
+    ax.xlabel = kTimeLabel;
+    ax.ylabel = "force [N]";
+    ax.phases = phases;
+    ax.series.push_back(Line(t, Col(f, "force_true"), "true", plot::PaletteColor(0)));
+    ax.series.push_back(Line(t, Col(f, "force_des"), "desired", kBlack, 1.0, true));
+    ax.legend = axes.empty();
+    axes.push_back(std::move(ax));
+  }
+  *fig = Stacked("Fig. 10: role switching, regrasp states S1..S5 shaded", std::move(axes), 150.0);
+  return "";
+}
+
+std::string ContactForces(const TraceTable& t, Figure* fig) {
+  Axes ax;
+  ax.xlabel = kTimeLabel;
+  ax.ylabel = "true normal force [N]";
+  for (int i = 0; i < kNumFingers; ++i) {
+    const std::string c = Col(kFingerLetter[i], "force_true");
+    if (t.Has(c))
+      ax.series.push_back(Line(t, c, std::string(1, kFingerLetter[i]), plot::PaletteColor(i)));
+  }
+  if (ax.series.empty()) return "no finger/X/force_true columns";
+  *fig = Stacked("Contact forces (ground truth)", {ax}, 360.0);
+  return "";
+}
+
+std::string ObjectPose(const TraceTable& t, Figure* fig) {
+  std::vector<Axes> axes;
+  for (const auto& [prefix, ylabel, scale] :
+       {std::tuple{"obj/true/pos/", "position [mm]", 1e3},
+        std::tuple{"obj/true/cum_rot/", "cumulative rotation [deg]", kRadToDeg}}) {
+    Axes ax;
+    ax.xlabel = kTimeLabel;
+    ax.ylabel = ylabel;
+    for (int k = 0; k < 3; ++k) {
+      const std::string c = std::string(prefix) + kAxisName[k];
+      if (t.Has(c))
+        ax.series.push_back(Line(t, c, std::string(1, kAxisName[k]), plot::PaletteColor(k), scale));
+    }
+    if (!ax.series.empty()) axes.push_back(std::move(ax));
+  }
+  if (axes.empty() || !t.Has("obj/true/pos/x")) return "no obj/true/pos columns";
+  *fig = Stacked("Object pose (ground truth)", std::move(axes), 200.0);
+  return "";
+}
+
+}  // namespace
+
+FigureSet BuildPaperFigures(const TraceTable& trace, const FigureOptions& options) {
+  static const std::pair<const char*, Builder> kBuilders[] = {
+      {"fig8a_rotation", Fig8aRotation},
+      {"fig8b_position", Fig8bPosition},
+      {"fig9_exploration_force", Fig9ExplorationForce},
+      {"fig10_role_switching", Fig10RoleSwitching},
+      {"contact_forces", ContactForces},
+      {"object_pose", ObjectPose},
+  };
+  FigureSet set;
+  for (const auto& [name, build] : kBuilders) {
+    Figure fig;
+    const std::string why = trace.rows() == 0 ? "the trace is empty" : build(trace, &fig);
+    if (!why.empty()) {
+      set.skipped.push_back({name, why});
+      continue;
+    }
+    if (!options.title_suffix.empty()) fig.title += " " + options.title_suffix;
+    set.figures.push_back({name, std::move(fig)});
+  }
+  return set;
+}
+
+std::vector<std::string> WriteFigureSet(const FigureSet& set, const std::string& out_dir,
+                                        const FigureOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
+  std::vector<std::string> written;
+  for (const NamedFigure& nf : set.figures) {
+    const std::string stem = (std::filesystem::path(out_dir) / nf.name).string();
+    for (const auto& [on, ext, format] : {std::tuple{options.png, ".png", plot::Format::kPng},
+                                          std::tuple{options.svg, ".svg", plot::Format::kSvg},
+                                          std::tuple{options.pdf, ".pdf", plot::Format::kPdf}}) {
+      if (!on) continue;
+      plot::WriteFigure(nf.figure, stem + ext, format, options.png_scale);
+      written.push_back(stem + ext);
+    }
+  }
+  return written;
+}
+
+std::vector<std::string> WritePaperFigures(const TraceTable& trace, const std::string& out_dir,
+                                           const FigureOptions& options) {
+  return WriteFigureSet(BuildPaperFigures(trace, options), out_dir, options);
+}
+
+}  // namespace inhand

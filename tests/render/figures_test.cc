@@ -1,0 +1,221 @@
+#include "render/figures.h"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "render/plot.h"
+
+namespace inhand {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("inhand_figures_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// pixels within `tol` of a colour, in an ARGB32 PNG
+int CountPixels(const std::string& png, plot::Color c, int tol = 24) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << png;
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int r = std::lround(255 * c.r), g = std::lround(255 * c.g), b = std::lround(255 * c.b);
+  int n = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const uint32_t px = *reinterpret_cast<const uint32_t*>(data + y * stride + 4 * x);
+      const int pr = (px >> 16) & 0xff, pg = (px >> 8) & 0xff, pb = px & 0xff;
+      if (std::abs(pr - r) <= tol && std::abs(pg - g) <= tol && std::abs(pb - b) <= tol) ++n;
+    }
+  }
+  cairo_surface_destroy(s);
+  return n;
+}
+
+// a 10 s trace at 100 Hz with every column the figures read, each doing something
+TraceTable SyntheticTrace() {
+  const int n = 1001;
+  std::vector<double> t(n);
+  for (int i = 0; i < n; ++i) t[i] = 0.01 * i;
+  auto make = [&](auto fn) {
+    std::vector<double> v(n);
+    for (int i = 0; i < n; ++i) v[i] = fn(t[i], i);
+    return v;
+  };
+  TraceTable tr;
+  tr.AddColumn("time", t);
+  const auto active = [](double s) { return s >= 2.0 && s < 8.0; };
+  tr.AddColumn("task/motion_active", make([&](double s, int) { return active(s) ? 1.0 : 0.0; }));
+  for (const char* a : {"x", "y", "z"}) {
+    const double amp = std::string(a) == "z" ? 0.5 : 0.02;
+    tr.AddColumn(std::string("task/des_rot/") + a,
+                 make([&](double s, int) { return active(s) ? amp * (s - 2.0) / 6.0 : 0.0; }));
+    tr.AddColumn(std::string("obj/true/rel_rot/") + a, make([&](double s, int) {
+                   return active(s) ? 0.95 * amp * (s - 2.0) / 6.0 : 0.0;
+                 }));
+    tr.AddColumn(std::string("obj/true/cum_rot/") + a,
+                 make([&](double s, int) { return amp * std::max(0.0, s - 2.0) / 6.0; }));
+    tr.AddColumn(std::string("obj/true/pos/") + a,
+                 make([&](double s, int) { return 0.05 + 0.002 * std::sin(s); }));
+    tr.AddColumn(std::string("obj/est/pos/") + a, make([&](double s, int i) {
+                   return 0.05 + 0.002 * std::sin(s) + 0.0005 * std::sin(37.0 * i);
+                 }));
+  }
+  tr.AddColumn("task/state", make([](double s, int) {
+                 return s >= 3.0 && s < 8.0 ? 1.0 + std::floor(s - 3.0) : 0.0;
+               }));
+  for (char f : {'T', 'F', 'M', 'R'}) {
+    const std::string p = std::string("finger/") + f + "/";
+    const bool explorer = f == 'F';
+    tr.AddColumn(p + "role",
+                 make([&](double s, int) { return explorer && s >= 4.0 && s < 6.0 ? 2.0 : 1.0; }));
+    tr.AddColumn(p + "force_des", make([](double s, int) { return s > 1.0 ? 1.5 : 0.0; }));
+    tr.AddColumn(p + "force_true",
+                 make([](double s, int) { return s > 1.0 ? 1.5 + 0.2 * std::sin(3 * s) : 0.0; }));
+    tr.AddColumn(p + "force", make([](double s, int i) {
+                   return s > 1.0 ? 1.5 + 0.2 * std::sin(3 * s) + 0.05 * std::sin(11.0 * i) : 0.0;
+                 }));
+  }
+  return tr;
+}
+
+// a copy of a trace with one column replaced
+TraceTable WithColumn(const TraceTable& in, const std::string& name, double value) {
+  TraceTable out;
+  for (size_t c = 0; c < in.cols(); ++c) {
+    if (in.names()[c] == name)
+      out.AddColumn(name, std::vector<double>(in.rows(), value));
+    else
+      out.AddColumn(in.names()[c], in.Column(c));
+  }
+  return out;
+}
+
+std::vector<std::string> Names(const FigureSet& set) {
+  std::vector<std::string> names;
+  for (const auto& f : set.figures) names.push_back(f.name);
+  return names;
+}
+
+TEST(NiceTicks, StepsOfOneTwoFive) {
+  EXPECT_EQ(plot::NiceTicks(0.0, 10.0, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  const auto t = plot::NiceTicks(-0.33, 0.71, 5);
+  ASSERT_FALSE(t.empty());
+  EXPECT_NEAR(t[1] - t[0], 0.2, 1e-12);
+  EXPECT_GE(t.front(), -0.33);
+  EXPECT_LE(t.back(), 0.71);
+}
+
+TEST(Figures, SyntheticTraceGivesEveryFigure) {
+  const FigureSet set = BuildPaperFigures(SyntheticTrace());
+  EXPECT_EQ(Names(set),
+            (std::vector<std::string>{"fig8a_rotation", "fig8b_position", "fig9_exploration_force",
+                                      "fig10_role_switching", "contact_forces", "object_pose"}));
+  EXPECT_TRUE(set.skipped.empty());
+  // fig8a plots the axis that moved most (z), fig10 has one axes per finger with S1..S5 shaded
+  EXPECT_NE(set.figures[0].figure.axes[0].title.find("z axis"), std::string::npos);
+  const auto& fig10 = set.figures[3].figure;
+  ASSERT_EQ(fig10.axes.size(), 4u);
+  std::vector<std::string> labels;
+  for (const auto& ph : fig10.axes[2].phases) labels.push_back(ph.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"S1", "S2", "S3", "S4", "S5"}));
+  // fig9 shows only the finger that explored
+  ASSERT_EQ(set.figures[2].figure.axes.size(), 1u);
+  EXPECT_EQ(set.figures[2].figure.axes[0].title, "finger F");
+}
+
+TEST(Figures, SkipsWhatTheTraceDoesNotSupport) {
+  TraceTable tr = WithColumn(SyntheticTrace(), "task/motion_active", 0.0);
+  tr = WithColumn(tr, "task/state", 0.0);
+  tr = WithColumn(tr, "finger/F/role", 1.0);
+  const FigureSet set = BuildPaperFigures(tr);
+  EXPECT_EQ(Names(set),
+            (std::vector<std::string>{"fig8b_position", "contact_forces", "object_pose"}));
+  ASSERT_EQ(set.skipped.size(), 3u);
+  EXPECT_EQ(set.skipped[0].name, "fig8a_rotation");
+  EXPECT_NE(set.skipped[0].reason.find("motion"), std::string::npos);
+
+  // a trace with time only draws nothing
+  TraceTable bare;
+  bare.AddColumn("time", {0.0, 0.1});
+  EXPECT_TRUE(BuildPaperFigures(bare).figures.empty());
+}
+
+TEST(Figures, WritesPngSvgPdf) {
+  const fs::path dir = TempDir("all");
+  const auto written = WritePaperFigures(SyntheticTrace(), dir.string(), {});
+  EXPECT_EQ(written.size(), 18u);
+  for (const auto& p : written) EXPECT_GT(fs::file_size(p), 500u) << p;
+  const std::string pdf = ReadFile((dir / "fig10_role_switching.pdf").string());
+  EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+  EXPECT_NE(pdf.find("20000101000000"), std::string::npos) << "fixed creation date";
+  EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos) << "pinned font embedded";
+  EXPECT_EQ(ReadFile((dir / "object_pose.svg").string()).substr(0, 5), "<?xml");
+}
+
+TEST(Figures, SvgAndPdfAreByteIdentical) {
+  const TraceTable tr = SyntheticTrace();
+  const fs::path a = TempDir("a"), b = TempDir("b");
+  WritePaperFigures(tr, a.string(), {});
+  WritePaperFigures(tr, b.string(), {});
+  for (const char* name : {"fig8a_rotation.svg", "fig10_role_switching.svg", "object_pose.pdf",
+                           "contact_forces.png"}) {
+    const std::string x = ReadFile((a / name).string()), y = ReadFile((b / name).string());
+    EXPECT_FALSE(x.empty());
+    EXPECT_TRUE(x == y) << name << " differs between two writes";
+  }
+}
+
+TEST(Figures, PlottedLineIsInThePng) {
+  const fs::path dir = TempDir("line");
+  plot::Figure fig;
+  fig.axes.resize(1);
+  fig.axes[0].xlabel = "time [s]";
+  const plot::Color blue = plot::PaletteColor(0);
+  const std::string empty_png = (dir / "empty.png").string();
+  plot::WriteFigure(fig, empty_png, plot::Format::kPng, 1.0);
+  EXPECT_EQ(CountPixels(empty_png, blue), 0);
+
+  fig.axes[0].series.push_back({"ramp", {0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}, blue, 2.0, false});
+  const std::string png = (dir / "line.png").string();
+  plot::WriteFigure(fig, png, plot::Format::kPng, 1.0);
+  // two segments spanning the ~560 pt wide plot, 2 px thick
+  EXPECT_GT(CountPixels(png, blue), 900);
+
+  // in the paper figure, the blue "true" force of every finger shows
+  WritePaperFigures(SyntheticTrace(), dir.string(), {.png = true, .svg = false, .pdf = false});
+  EXPECT_GT(CountPixels((dir / "fig10_role_switching.png").string(), blue), 4000);
+}
+
+TEST(Figures, RejectsMoreAxesThanCells) {
+  plot::Figure fig;
+  fig.axes.resize(2);
+  EXPECT_THROW(plot::WriteFigure(fig, "/tmp/x.png", plot::Format::kPng), std::invalid_argument);
+}
+
+TEST(Figures, ReportsUnwritablePath) {
+  plot::Figure fig;
+  fig.axes.resize(1);
+  EXPECT_THROW(plot::WriteFigure(fig, "/nonexistent/dir/x.svg", plot::Format::kSvg),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace inhand
