@@ -83,35 +83,37 @@ Reader::Reader(YAML::Node node, std::string path, std::shared_ptr<const Sources>
       sources_(std::move(sources)),
       resolved_(std::move(resolved)),
       read_(std::make_shared<std::set<std::string>>()) {
-  if (node_ && !node_.IsNull() && !node_.IsMap()) Fail("must be a mapping");
+  if (!node_.IsNull() && !node_.IsMap()) Fail("must be a mapping");
 }
 
 std::string Reader::Join(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-int Reader::LineOf(const YAML::Node& n) const { return n ? n.Mark().line + 1 : line(); }
-
-int Reader::line() const { return node_ && node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1; }
+int Reader::line() const { return node_.Mark().line >= 0 ? node_.Mark().line + 1 : 1; }
 
 void Reader::Fail(const std::string& message) const {
   throw ScenarioError(file(), line(), path_, message);
 }
 
 void Reader::FailAt(const std::string& key, const std::string& message) const {
-  YAML::Node n = node_ && node_.IsMap() ? node_[key] : YAML::Node();
+  const YAML::Node& self = node_;
   const std::string p = Join(key);
-  throw ScenarioError(sources_->FileOf(p), n ? n.Mark().line + 1 : line(), p, message);
+  const bool present = self.IsMap() && self[key];
+  throw ScenarioError(sources_->FileOf(p), present ? self[key].Mark().line + 1 : line(), p,
+                      message);
 }
 
 bool Reader::Has(const std::string& key) const {
-  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+  const YAML::Node& n = node_;  // const: operator[] must not insert the key
+  return n.IsMap() && n[key] && !n[key].IsNull();
 }
 
-YAML::Node Reader::Get(const std::string& key) const {
+std::optional<YAML::Node> Reader::Get(const std::string& key) const {
   read_->insert(key);
-  if (!Has(key)) return YAML::Node();
-  return node_[key];
+  if (!Has(key)) return std::nullopt;
+  const YAML::Node& n = node_;
+  return n[key];
 }
 
 template <typename T>
@@ -131,22 +133,25 @@ void Reader::Record(const std::string& key, const T& value) const {
 }
 
 Reader Reader::Map(const std::string& key) const {
-  YAML::Node n = Get(key);
-  if (!n) FailAt(key, "missing (a mapping is required)");
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
+  if (!got) FailAt(key, "missing (a mapping is required)");
   if (!n.IsMap()) FailAt(key, "must be a mapping");
   return Reader(n, Join(key), sources_, resolved_);
 }
 
 Reader Reader::MapOr(const std::string& key) const {
-  YAML::Node n = Get(key);
-  if (n && !n.IsMap()) FailAt(key, "must be a mapping");
-  return Reader(n ? n : YAML::Node(YAML::NodeType::Map), Join(key), sources_, resolved_);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
+  if (got && !n.IsMap()) FailAt(key, "must be a mapping");
+  return Reader(got ? n : YAML::Node(YAML::NodeType::Map), Join(key), sources_, resolved_);
 }
 
 std::vector<Reader> Reader::MapList(const std::string& key) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   std::vector<Reader> out;
-  if (!n) return out;
+  if (!got) return out;
   if (!n.IsSequence()) FailAt(key, "must be a list of mappings");
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string p = Join(key) + "[" + std::to_string(i) + "]";
@@ -168,10 +173,11 @@ static bool ParseDouble(const YAML::Node& n, double* out) {
 }
 
 double Reader::Double(const std::string& key, double fallback, Range r) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   double v = fallback;
-  if (n && !ParseDouble(n, &v)) FailAt(key, "must be a number, got '" + YAML::Dump(n) + "'");
-  if (n && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + FormatNumber(v));
+  if (got && !ParseDouble(n, &v)) FailAt(key, "must be a number, got '" + YAML::Dump(n) + "'");
+  if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + FormatNumber(v));
   Record(key, v);
   return v;
 }
@@ -182,9 +188,10 @@ double Reader::RequiredDouble(const std::string& key, Range r) const {
 }
 
 int Reader::Int(const std::string& key, int fallback, Range r) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   int v = fallback;
-  if (n) {
+  if (got) {
     try {
       if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
       v = n.as<int>();
@@ -198,9 +205,10 @@ int Reader::Int(const std::string& key, int fallback, Range r) const {
 }
 
 bool Reader::Bool(const std::string& key, bool fallback) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   bool v = fallback;
-  if (n) {
+  if (got) {
     try {
       if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
       v = n.as<bool>();
@@ -213,9 +221,10 @@ bool Reader::Bool(const std::string& key, bool fallback) const {
 }
 
 std::string Reader::String(const std::string& key, const std::string& fallback) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   std::string v = fallback;
-  if (n) {
+  if (got) {
     if (!n.IsScalar()) FailAt(key, "must be a string");
     v = n.as<std::string>();
   }
@@ -240,9 +249,10 @@ std::string Reader::Choice(const std::string& key, const std::string& fallback,
 
 std::vector<double> Reader::Doubles(const std::string& key, const std::vector<double>& fallback,
                                     Range r) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   std::vector<double> v = fallback;
-  if (n) {
+  if (got) {
     if (!n.IsSequence()) FailAt(key, "must be a list of numbers");
     v.clear();
     for (size_t i = 0; i < n.size(); ++i) {
@@ -268,9 +278,10 @@ Vec3 Reader::Vector3(const std::string& key, const Vec3& fallback, Range r) cons
 
 std::vector<std::string> Reader::Strings(const std::string& key,
                                          const std::vector<std::string>& fallback) const {
-  YAML::Node n = Get(key);
+  const auto got = Get(key);
+  const YAML::Node n = got ? *got : YAML::Node();
   std::vector<std::string> v = fallback;
-  if (n) {
+  if (got) {
     if (!n.IsSequence()) FailAt(key, "must be a list of strings");
     v.clear();
     for (size_t i = 0; i < n.size(); ++i) {
@@ -283,7 +294,7 @@ std::vector<std::string> Reader::Strings(const std::string& key,
 }
 
 void Reader::Finish() const {
-  if (!node_ || !node_.IsMap()) return;
+  if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
     if (!read_->count(key)) {

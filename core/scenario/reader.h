@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -92,9 +93,8 @@ class Reader {
   const YAML::Node& node() const { return node_; }
 
  private:
-  YAML::Node Get(const std::string& key) const;  // marks the key read
+  std::optional<YAML::Node> Get(const std::string& key) const;  // marks the key read
   std::string Join(const std::string& key) const;
-  int LineOf(const YAML::Node& n) const;
   template <typename T>
   void Record(const std::string& key, const T& value) const;  // into the resolved tree
 

@@ -57,7 +57,7 @@ struct ObjectSpec {
   Vec3 size{0.025, 0, 0};
   double mass = 0.05;           // [kg]
   Vec3 friction{1.0, 0.005, 0.0001};  // sliding, torsional, rolling
-  Vec3 position{0.09, 0.0, 0.05};     // initial, palm frame [m]
+  Vec3 position{0.085, 0.0, 0.055};     // initial, palm frame [m]
   Vec3 rpy = Vec3::Zero();            // initial orientation, roll-pitch-yaw [rad]
   HumanSpec human;
   std::vector<DisturbanceSpec> disturbances;

@@ -1,0 +1,56 @@
+// Streams a trace to CSV as a run goes, in bounded memory: columns are declared once, then each
+// row is filled and written. The file is written as `<name>.partial.csv` and only renamed to
+// its final name by Finalize(), so a crashed or failed run never leaves a trace that looks
+// complete.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/common/types.h"
+
+namespace inhand {
+
+class TraceWriter {
+ public:
+  // `final_path` must end in ".csv"; throws std::runtime_error if it cannot be created
+  explicit TraceWriter(std::string final_path);
+  ~TraceWriter();
+  TraceWriter(const TraceWriter&) = delete;
+  TraceWriter& operator=(const TraceWriter&) = delete;
+
+  // declares a column (before the first row) and returns its index; column 0 is "time"
+  int Add(const std::string& name);
+  // declares name/x, name/y, name/z and returns the first index
+  int AddVec3(const std::string& name);
+  int AddQuat(const std::string& name);  // name/w, x, y, z
+
+  void Set(int column, double value) { row_[column] = value; }
+  void SetVec3(int first, const Vec3& v);
+  void SetQuat(int first, const Quat& q);
+  // writes the current row (values persist into the next row until set again)
+  void EndRow();
+  // flush, close and rename to the final name; returns the final path
+  std::string Finalize();
+  // flush and close, leaving the partial file for inspection; returns its path
+  std::string Abandon();
+
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<double>& row() const { return row_; }
+  size_t rows_written() const { return rows_; }
+
+ private:
+  void WriteHeader();
+  void Close();
+
+  std::string final_path_, partial_path_;
+  std::FILE* file_ = nullptr;
+  std::vector<std::string> names_;
+  std::vector<double> row_;
+  std::string buffer_;
+  size_t rows_ = 0;
+  bool header_written_ = false;
+};
+
+}  // namespace inhand

@@ -1,0 +1,8 @@
+include(GoogleTest)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/CMakeLists.txt)
+  add_subdirectory(controller)
+endif()
+if(NOT INHAND_CONTROLLER_ONLY)
+  add_subdirectory(render)
+  add_subdirectory(workbench)
+endif()
