@@ -102,6 +102,9 @@ GlContext::GlContext() : egl_(std::make_unique<Egl>()) {
     if (requested >= 0 && egl_->display == EGL_NO_DISPLAY)
       throw std::runtime_error("EGL: cannot initialise the device INHAND_EGL_DEVICE asks for (" +
                                tried + ")");
+  } else if (requested >= 0) {
+    throw std::runtime_error(
+        "INHAND_EGL_DEVICE is set but this EGL cannot list devices (no EGL_EXT_platform_device)");
   } else {
     tried = "no EGL_EXT_platform_device";
   }

@@ -27,14 +27,14 @@ struct OverlayFrame {
 };
 
 struct Overlay {
-  std::vector<OverlayContact> contacts;  // sphere at the point, arrow along the force
+  std::vector<OverlayContact> contacts;  // sphere at the point, force arrow ending there
   std::vector<GeomColor> geom_colors;    // e.g. fingertips coloured by role
   OverlayFrame object;                   // actual object frame: solid axis arrows
   OverlayFrame target;                   // target frame O': pale axis arrows
   std::vector<std::string> hud;          // lines at the top left (time, task state)
 
   double force_scale = 0.01;   // arrow length per newton [m/N]
-  double frame_length = 0.04;  // axis arrow length [m]
+  double frame_length = 0.06;  // axis arrow length [m]
 };
 
 }  // namespace inhand

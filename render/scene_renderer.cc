@@ -106,15 +106,16 @@ void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
     mjv_makeConnector(g, mjGEOM_ARROW, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
   };
 
-  // contacts: a sphere at the point, an arrow along the force
+  // contacts: a sphere at the point, an arrow along the force on the object
   for (const OverlayContact& c : overlay.contacts) {
     mjvGeom* g = NewGeom();
     const mjtNum size[3] = {kContactRadius, kContactRadius, kContactRadius};
     const mjtNum pos[3] = {c.position.x(), c.position.y(), c.position.z()};
     mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, kContactRgba);
     g->category = mjCAT_DECOR;
-    const Vec3 tip = c.position + overlay.force_scale * c.force;
-    if ((tip - c.position).norm() > 1e-4) arrow(c.position, tip, kArrowWidth, kForceRgba);
+    // the arrow ends at the point, so a push on the object stays outside it
+    const Vec3 tail = c.position - overlay.force_scale * c.force;
+    if ((tail - c.position).norm() > 1e-4) arrow(tail, c.position, kArrowWidth, kForceRgba);
   }
 
   // object frames: x red, y green, z blue; the target paler and see-through

@@ -119,7 +119,6 @@ void VideoWriter::Run() {
 void VideoWriter::Close() {
   if (closed_) return;
   StopThread();
-  closed_ = true;
   encoder_->video.release();
   std::error_code ec;
   {
@@ -133,6 +132,7 @@ void VideoWriter::Close() {
   if (ec)
     throw std::runtime_error("VideoWriter: cannot rename " + partial_path_ + " to " + path_ + ": " +
                              ec.message());
+  closed_ = true;
 }
 
 int VideoWriter::frames_written() const {

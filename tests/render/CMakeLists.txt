@@ -1,4 +1,7 @@
-# render layer tests (ctest label "render"): figures, offscreen rendering on EGL, video
+# render layer tests (ctest label "render"): figures, offscreen rendering on EGL, video.
+# The golden frame tests/render/golden/scene.png is rewritten by running
+#   INHAND_UPDATE_GOLDEN=1 render_gl_test --gtest_filter=*Golden*
+# (check the new image by eye before committing it).
 include(GoogleTest)
 add_executable(render_figures_test figures_test.cc)
 target_link_libraries(render_figures_test PRIVATE inhand_figures PkgConfig::CAIRO GTest::gtest_main)

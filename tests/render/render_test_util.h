@@ -18,17 +18,11 @@ namespace inhand::testutil {
 using ModelPtr = std::unique_ptr<mjModel, decltype(&mj_deleteModel)>;
 using DataPtr = std::unique_ptr<mjData, decltype(&mj_deleteData)>;
 
-// one context per process, current on the main thread; a failure to create it fails the test
+// one context per process, current on the main thread; if it cannot be made, every test that
+// needs it fails with the reason (the exception's message)
 inline GlContext& SharedGl() {
-  static GlContext* gl = [] {
-    try {
-      return new GlContext();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      std::abort();
-    }
-  }();
-  return *gl;
+  static GlContext gl;
+  return gl;
 }
 
 inline ModelPtr LoadXml(const std::string& xml) {

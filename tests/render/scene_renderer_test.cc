@@ -129,7 +129,7 @@ TEST_F(SceneRendererTest, OverlayColoursGeomsAndDrawsMarkers) {
     return n;
   };
   Overlay contact;
-  contact.contacts.push_back({Vec3(0.06, 0.0, 0.06), Vec3(8.0, 0.0, 8.0)});
+  contact.contacts.push_back({Vec3(0.06, 0.0, 0.06), Vec3(-8.0, 0.0, -8.0)});
   EXPECT_GT(changed(Render(contact)), 100);
   Overlay frames;
   frames.object = {true, Vec3(0, 0, 0.12), Quat::Identity()};
