@@ -116,6 +116,7 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig) {
   ax.ylabel = "rotation [deg]";
   if (t.Has("task/motion_active"))
     ax.phases = PhasesOf(t, "task/motion_active", [](int) { return std::string("motion"); });
+  for (Phase& ph : ax.phases) ph.color = kGrey;
   ax.series.push_back(
       Line(t, std::string("task/des_rot/") + a, "desired", kBlack, kRadToDeg, true));
   ax.series.push_back(Line(t, std::string("obj/true/rel_rot/") + a, "actual (true)",

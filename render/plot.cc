@@ -129,24 +129,6 @@ void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell) {
   auto px = [&](double x) { return plot.x + (x - x0) / (x1 - x0) * plot.w; };
   auto py = [&](double y) { return plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h; };
 
-  // shaded phases, labelled at the top
-  cairo_save(cr);
-  cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
-  cairo_clip(cr);
-  SetFont(cr, kSmallFontSize);
-  for (const Phase& ph : axes.phases) {
-    const double a = px(std::max(ph.x0, x0)), b = px(std::min(ph.x1, x1));
-    if (b <= a) continue;
-    SetColor(cr, ph.color, 0.22);
-    cairo_rectangle(cr, a, plot.y, b - a, plot.h);
-    cairo_fill(cr);
-    if (!ph.label.empty() && TextWidth(cr, ph.label) < b - a + 2.0) {
-      cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-      DrawText(cr, ph.label, 0.5 * (a + b), plot.y + 2.0, 0.5, 0.0);
-    }
-  }
-  cairo_restore(cr);
-
   // grid and tick labels
   const std::vector<double> xt = NiceTicks(x0, x1, std::max(2, static_cast<int>(plot.w / 70)));
   const std::vector<double> yt = NiceTicks(y0, y1, std::max(2, static_cast<int>(plot.h / 30)));
@@ -169,6 +151,24 @@ void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell) {
     cairo_set_source_rgb(cr, 0, 0, 0);
     DrawText(cr, FormatTick(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0), plot.x - 4, py(t), 1.0, 0.5);
   }
+
+  // shaded phases, labelled at the top
+  cairo_save(cr);
+  cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
+  cairo_clip(cr);
+  SetFont(cr, kSmallFontSize);
+  for (const Phase& ph : axes.phases) {
+    const double a = px(std::max(ph.x0, x0)), b = px(std::min(ph.x1, x1));
+    if (b <= a) continue;
+    SetColor(cr, ph.color, 0.22);
+    cairo_rectangle(cr, a, plot.y, b - a, plot.h);
+    cairo_fill(cr);
+    if (!ph.label.empty() && TextWidth(cr, ph.label) < b - a + 2.0) {
+      cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+      DrawText(cr, ph.label, 0.5 * (a + b), plot.y + 2.0, 0.5, 0.0);
+    }
+  }
+  cairo_restore(cr);
 
   // series, clipped to the plot area
   cairo_save(cr);
