@@ -46,9 +46,15 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts) const 
       U.transpose() * U + config_.regularization * Eigen::MatrixXd::Identity(m, m);
   const Eigen::VectorXd delta = -A.ldlt().solve(U.transpose() * b);
 
+  // more of the null-space reference where the balance would push a contact below the minimum
+  double scale = alpha;
   for (int k = 0; k < m; ++k) {
     const int i = balancing[k];
-    plan.magnitude[i] = std::max(config_.min_force, alpha * dist[i] + delta[k]);
+    if (dist[i] > 1e-9) scale = std::max(scale, (config_.min_force - delta[k]) / dist[i]);
+  }
+  for (int k = 0; k < m; ++k) {
+    const int i = balancing[k];
+    plan.magnitude[i] = std::max(config_.min_force, scale * dist[i] + delta[k]);
   }
   for (int i = 0; i < n; ++i) {
     if (contacts[i].fixed_force >= 0) plan.magnitude[i] = contacts[i].fixed_force;

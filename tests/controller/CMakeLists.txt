@@ -1,0 +1,23 @@
+# controller tests (ctest label "controller"): hand model, planners, laws, IK, primitives,
+# task description, regrasp FSM. Build in the controller-only configuration (no MuJoCo).
+add_executable(controller_test
+  hand_model_test.cc planners_test.cc ik_test.cc composite_test.cc primitives_test.cc
+  task_test.cc)
+target_link_libraries(controller_test PRIVATE inhand_core GTest::gtest_main)
+gtest_discover_tests(controller_test PROPERTIES LABELS controller)
+
+# the YAML side of the task description (needs yaml-cpp, so not in controller-only)
+if(TARGET inhand_scenario)
+  add_executable(controller_yaml_test controller_yaml_test.cc)
+  target_link_libraries(controller_yaml_test PRIVATE inhand_scenario GTest::gtest_main)
+  gtest_discover_tests(controller_yaml_test PROPERTIES LABELS controller)
+endif()
+
+# bench_controller: one ManipulationController / local controller tick (not a ctest test)
+if(INHAND_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_controller bench_controller.cc)
+    target_link_libraries(bench_controller PRIVATE inhand_core benchmark::benchmark)
+  endif()
+endif()

@@ -1,0 +1,97 @@
+#include "core/control/composite_controller.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace inhand {
+namespace {
+
+// a fingertip behind a servo spring pressing on a rigid wall at x = wall (normal -x towards the
+// finger): the tip stops at the wall and the force is k (x_cmd - wall) less a constant load
+struct SpringContact {
+  double wall = 0.1, k = 150.0, load = 0.0;
+  Vec3 tip{0.095, 0, 0.05};
+  double force = 0.0;
+  void Step(const Vec3& x_cmd) {
+    tip = x_cmd;
+    force = std::max(0.0, k * (x_cmd.x() - wall) - load);
+    if (tip.x() > wall) tip.x() = wall;
+  }
+};
+
+double SettledForce(const CompositeConfig& c, double load, double f_des) {
+  const CompositeController law(c);
+  SpringContact plant;
+  plant.load = load;
+  FingerLawState s;
+  s.x_cmd = plant.tip;
+  law.StartForce(&s, plant.tip, Vec3::UnitX());
+  for (int k = 0; k < 5000; ++k) {
+    const Vec3 x = law.Composite(&s, plant.tip, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX(), f_des,
+                                 plant.force, 0.002);
+    plant.Step(x);
+  }
+  return plant.force;
+}
+
+TEST(CompositeController, IntegralRemovesAConstantForceOffset) {
+  CompositeConfig c;
+  c.force_p = 0.002;
+  c.force_i = 0.0;
+  const double p_only = SettledForce(c, 0.4, 1.0);
+  EXPECT_GT(std::abs(p_only - 1.0), 0.3);  // a P law leaves a static error
+  c.force_i = 0.04;
+  EXPECT_NEAR(SettledForce(c, 0.4, 1.0), 1.0, 1e-3);
+  EXPECT_NEAR(SettledForce(c, 0.0, 0.1), 0.1, 1e-3);
+}
+
+TEST(CompositeController, PositionChannelMovesTheReference) {
+  CompositeConfig c;
+  c.position_gain = 0.5;
+  const CompositeController law(c);
+  FingerLawState s;
+  const Vec3 tip(0.1, 0, 0.05);
+  s.x_cmd = tip;
+  law.StartForce(&s, tip, Vec3::Zero());
+  // no force channel (zero direction): the command is tip + ff + Kp err
+  const Vec3 x = law.Composite(&s, tip, Vec3(0, 0.001, 0), Vec3(0, 0, 0.002), Vec3::Zero(), 1.0,
+                               0.0, 0.002);
+  EXPECT_TRUE(x.isApprox(tip + Vec3(0, 0.001, 0.001)));
+}
+
+TEST(CompositeController, HybridSlidesInTheTangentPlaneAndHoldsTheForce) {
+  CompositeConfig c;
+  const CompositeController law(c);
+  SpringContact plant;
+  plant.tip = Vec3(0.1, 0, 0.05);
+  FingerLawState s;
+  s.x_cmd = plant.tip;
+  law.StartForce(&s, plant.tip, Vec3::UnitX());
+  const Vec3 goal(0.1, 0.02, 0.04);
+  double sq = 0;
+  int n = 0;
+  for (int k = 0; k < 3000; ++k) {
+    plant.Step(law.Hybrid(&s, plant.tip, goal, Vec3::UnitX(), 0.1, plant.force, 0.002));
+    if (k > 500) {
+      sq += std::pow(plant.force - 0.1, 2);
+      ++n;
+    }
+  }
+  EXPECT_LT((plant.tip - goal).norm(), 1e-3);
+  EXPECT_LT(std::sqrt(sq / n), 0.01);
+}
+
+TEST(CompositeController, PositionLawIsSpeedBounded) {
+  CompositeConfig c;
+  c.max_speed = 0.05;
+  const CompositeController law(c);
+  FingerLawState s;
+  s.x_cmd = Vec3::Zero();
+  law.StartPosition(&s, Vec3::Zero());
+  const Vec3 x = law.Position(&s, Vec3(1, 0, 0), 0.01);
+  EXPECT_NEAR(x.norm(), 0.0005, 1e-12);
+}
+
+}  // namespace
+}  // namespace inhand

@@ -1,0 +1,77 @@
+#include "core/control/finger_ik.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tests/controller/test_util.h"
+
+namespace inhand {
+namespace {
+
+using testing::Hand;
+
+FingerJoints RandomWithin(std::mt19937* rng, const FingerJoints& lo, const FingerJoints& hi) {
+  std::uniform_real_distribution<double> u(0, 1);
+  FingerJoints q;
+  for (int j = 0; j < kJointsPerFinger; ++j) q[j] = lo[j] + u(*rng) * (hi[j] - lo[j]);
+  return q;
+}
+
+TEST(FingerIk, ReachesReachableTargets) {
+  IkConfig c;
+  c.max_iterations = 60;
+  c.max_joint_step = 10.0;
+  c.tolerance = 1e-6;
+  const FingerIk ik(Hand(), c);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0, 0.15);
+  int solved = 0, total = 0;
+  for (Finger f : kAllFingers) {
+    const FingerJoints lo = Hand().Lower(f), hi = Hand().Upper(f);
+    for (int trial = 0; trial < 100; ++trial) {
+      // a target the finger reaches from inside its limits, and a nearby seed
+      const FingerJoints q_goal = RandomWithin(&rng, 0.9 * lo, 0.9 * hi);
+      const Vec3 target = Hand().TipPosition(f, q_goal);
+      FingerJoints seed = q_goal;
+      for (int j = 0; j < kJointsPerFinger; ++j) seed[j] += n(rng);
+      const IkResult r = ik.Solve(f, target, seed, q_goal);
+      ++total;
+      if (r.residual < 1e-4) ++solved;
+      EXPECT_TRUE((r.q.array() >= lo.array()).all() && (r.q.array() <= hi.array()).all());
+    }
+  }
+  // near-singular straight fingers may converge slowly; nearly all must be within 0.1 mm
+  EXPECT_GE(solved, total * 97 / 100) << solved << " of " << total;
+}
+
+TEST(FingerIk, NeverLeavesJointLimits) {
+  const FingerIk ik(Hand(), IkConfig{});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (Finger f : kAllFingers) {
+    const FingerJoints lo = Hand().Lower(f), hi = Hand().Upper(f);
+    FingerJoints q = 0.5 * (lo + hi);
+    for (int k = 0; k < 300; ++k) {
+      // far, mostly unreachable targets
+      const Vec3 target(u(rng), u(rng), u(rng));
+      q = ik.Solve(f, target, q, 0.5 * (lo + hi)).q;
+      ASSERT_TRUE((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
+          << Letter(f) << " " << q.transpose();
+    }
+  }
+}
+
+TEST(FingerIk, BoundsTheJointStepPerCall) {
+  IkConfig c;
+  c.max_joint_step = 0.05;
+  const FingerIk ik(Hand(), c);
+  const FingerJoints seed(0, 0.3, 0.3, 0.3);
+  const Vec3 far = Hand().TipPosition(Finger::kFore, FingerJoints(0.3, 1.2, 1.0, 0.8));
+  const IkResult r = ik.Solve(Finger::kFore, far, seed, seed);
+  EXPECT_LE((r.q - seed).cwiseAbs().maxCoeff(), 0.05 + 1e-12);
+  EXPECT_FALSE(r.converged);
+}
+
+}  // namespace
+}  // namespace inhand

@@ -1,0 +1,167 @@
+// DMPL primitives against a tiny stand-in plant: the real hand's kinematics with perfect joint
+// servos, and one fingertip meeting a rigid wall through a servo spring (force = k x depth of
+// the commanded tip behind the wall).
+#include "core/task/primitives.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/controller/test_util.h"
+
+namespace inhand {
+namespace {
+
+using testing::Hand;
+
+class WallPlant {
+ public:
+  WallPlant(Finger f, const JointVector& q0, const Vec3& w0, const Vec3& n, double k)
+      : finger_(f), w0_(w0), n_(n), k_(k), ik_(Hand(), Exact()) {
+    frame.q = q0;
+    Step(q0, 0.0);
+  }
+  void Step(const JointVector& q_des, double dt) {
+    frame.t += dt;
+    frame.q = q_des;
+    const FingerJoints qf = HandModel::Slice(q_des, finger_);
+    const Vec3 x_cmd = Hand().TipPosition(finger_, qf);
+    const double r = Hand().tip_radius(finger_);
+    const double depth = r - (x_cmd - w0_).dot(n_);
+    TactileReading& tac = frame.tactile[Index(finger_)];
+    tac = TactileReading{};
+    if (depth <= 0) return;
+    const Vec3 x = x_cmd + depth * n_;
+    HandModel::Place(finger_, ik_.Solve(finger_, x, qf, qf).q, &frame.q);
+    tac.force = k_ * depth;
+    tac.in_contact = tac.force > 0.02;
+    tac.point = x - r * n_;
+  }
+  double force() const { return frame.tactile[Index(finger_)].force; }
+  Vec3 tip() const { return Hand().TipPosition(finger_, HandModel::Slice(frame.q, finger_)); }
+  SensorFrame frame;
+
+ private:
+  static IkConfig Exact() {
+    IkConfig c;
+    c.max_iterations = 30;
+    c.max_joint_step = 10;
+    c.null_gain = 0;
+    return c;
+  }
+  Finger finger_;
+  Vec3 w0_, n_;
+  double k_;
+  FingerIk ik_;
+};
+
+class PrimitiveTest : public ::testing::Test {
+ protected:
+  static constexpr Finger kF = Finger::kMiddle;
+  static constexpr double kDt = 0.002;
+  PrimitiveTest() : local_(Hand(), LocalControllerConfig{}) {
+    q0_ = testing::GraspPosture();
+    HandModel::Place(kF, FingerJoints(0, 0.5, 0.6, 0.6), &q0_);
+    tip0_ = Hand().TipPosition(kF, HandModel::Slice(q0_, kF));
+    // a wall 1 cm in front of the fingertip, facing it
+    wall_ = tip0_ + Vec3(0.01 + Hand().tip_radius(kF), 0, 0);
+  }
+  // runs `p` on the middle finger until it converges or `seconds` pass; returns the time
+  double Run(FingerPrimitive* p, WallPlant* plant, double seconds, std::vector<double>* forces,
+             bool stop = true) {
+    const double t0 = plant->frame.t;
+    while (plant->frame.t - t0 < seconds) {
+      FingerView v;
+      v.t = plant->frame.t;
+      v.tip = plant->tip();
+      v.tactile = plant->frame.tactile[Index(kF)];
+      v.force_desired = last_.finger[Index(kF)].force_desired;
+      v.direction = last_.finger[Index(kF)].direction;
+      std::array<FingerAssignment, kNumFingers> a{};
+      a[Index(kF)] = p->Assign(v);
+      if (stop && p->Converged()) return plant->frame.t - t0;
+      last_ = local_.Step(plant->frame, ObjectTarget{}, a);
+      plant->Step(last_.q_desired, kDt);
+      if (forces) forces->push_back(plant->force());
+    }
+    return -1;
+  }
+  LocalManipulationController local_;
+  LocalOutput last_;
+  JointVector q0_;
+  Vec3 tip0_, wall_;
+};
+
+TEST_F(PrimitiveTest, PositionControlReachesAFreePoint) {
+  WallPlant plant(kF, q0_, wall_ + Vec3(1, 0, 0), -Vec3::UnitX(), 150);  // wall out of reach
+  local_.Reset(plant.frame);
+  const Vec3 goal = tip0_ + Vec3(-0.01, 0.01, 0.015);
+  FingerPositionControl p(goal, false, ConvergenceConfig{});
+  EXPECT_GT(Run(&p, &plant, 3.0, nullptr), 0.0);
+  EXPECT_LT((plant.tip() - goal).norm(), 0.002);
+  EXPECT_EQ(p.code(), kPrimitivePosition);
+  EXPECT_EQ(p.role(), FingerRole::kFree);
+}
+
+TEST_F(PrimitiveTest, PositionControlStopsOnContact) {
+  WallPlant plant(kF, q0_, wall_, -Vec3::UnitX(), 150);
+  local_.Reset(plant.frame);
+  FingerPositionControl p(tip0_ + Vec3(0.03, 0, 0), true, ConvergenceConfig{});
+  EXPECT_GT(Run(&p, &plant, 3.0, nullptr), 0.0);
+  EXPECT_TRUE(plant.frame.tactile[Index(kF)].in_contact);
+}
+
+TEST_F(PrimitiveTest, CompositeControlContactsAPointWithASetForce) {
+  WallPlant plant(kF, q0_, wall_, -Vec3::UnitX(), 150);
+  local_.Reset(plant.frame);
+  FingerCompositeControl p(tip0_ + Vec3(0.01, 0, 0), Vec3::UnitX(), 0.01, 0.5, false,
+                           ConvergenceConfig{});
+  EXPECT_GT(Run(&p, &plant, 4.0, nullptr), 0.0);
+  EXPECT_TRUE(p.touched());
+  // keep it running: no static error
+  std::vector<double> f;
+  Run(&p, &plant, 2.0, &f, false);
+  EXPECT_NEAR(plant.force(), 0.5, 0.01) << last_.finger[2].ik_residual;
+  EXPECT_EQ(p.role(), FingerRole::kGrip);
+}
+
+TEST_F(PrimitiveTest, HybridControlExploresWithASmallForce) {
+  WallPlant plant(kF, q0_, wall_, -Vec3::UnitX(), 150);
+  local_.Reset(plant.frame);
+  FingerCompositeControl touch(tip0_ + Vec3(0.01, 0, 0), Vec3::UnitX(), 0.01, 0.1, false,
+                               ConvergenceConfig{});
+  ASSERT_GT(Run(&touch, &plant, 4.0, nullptr), 0.0);
+  // slide 1.5 cm along the wall at 0.1 N
+  const Vec3 goal = plant.tip() + Vec3(0, 0.015, 0.0);
+  FingerHybridControl p(goal, 0.1, ConvergenceConfig{});
+  std::vector<double> f;
+  EXPECT_GT(Run(&p, &plant, 4.0, &f), 0.0);
+  double sq = 0;
+  for (double v : f) sq += (v - 0.1) * (v - 0.1);
+  EXPECT_LT(std::sqrt(sq / f.size()), 0.03);
+  EXPECT_LT((plant.tip() - goal).norm(), 0.003);
+  EXPECT_EQ(p.role(), FingerRole::kExplore);
+}
+
+TEST(ObjectCompositeManipulation, TargetsFollowTheProfile) {
+  ObjectCompositeManipulation m(
+      ObjectMotionProfile({{Vec3(0.2, 0, 0), Vec3::Zero(), 1.0}}, Interpolation::kLinear),
+      {Finger::kThumb, Finger::kFore});
+  Pose O0 = Pose::Identity();
+  O0.translation() = Vec3(0.09, 0, 0.05);
+  m.Start(O0, 0.0);
+  ObjectTarget t = m.Target(O0, 0.5, false);
+  EXPECT_TRUE(t.active);
+  EXPECT_NEAR(Eigen::AngleAxisd(t.target.linear()).angle(), 0.1, 1e-12);
+  t = m.Target(O0, 0.6, true);  // paused: no progress
+  EXPECT_NEAR(Eigen::AngleAxisd(t.target.linear()).angle(), 0.1, 1e-12);
+  EXPECT_FALSE(m.Done());
+  t = m.Target(O0, 1.0, false);
+  EXPECT_FALSE(m.Done());
+  t = m.Target(O0, 1.2, false);
+  EXPECT_TRUE(m.Done());
+  EXPECT_TRUE(t.target.translation().isApprox(O0.translation()));
+}
+
+}  // namespace
+}  // namespace inhand
