@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <mujoco/mujoco.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -40,11 +41,13 @@ std::string g_model_path = INHAND_BENCH_SCENE;
 
 // frames and wall seconds summed over every run of a benchmark (repetitions included)
 struct Tally {
-  double frames = 0, seconds = 0;
+  double frames = 0, seconds = 0, cpu_seconds = 0;
   double Fps() const { return seconds > 0 ? frames / seconds : 0.0; }
-  double Add(double f, double s) {
+  double CpuMsPerFrame() const { return frames > 0 ? 1e3 * cpu_seconds / frames : 0.0; }
+  double Add(double f, double s, double cpu = 0.0) {
     frames += f;
     seconds += s;
+    cpu_seconds += cpu;
     return f / s;
   }
 };
@@ -62,6 +65,13 @@ ModelPtr LoadModel() {
   ModelPtr m(mj_loadXML(g_model_path.c_str(), nullptr, error, sizeof(error)), mj_deleteModel);
   if (!m) throw std::runtime_error(g_model_path + ": " + error);
   return m;
+}
+
+// CPU seconds of the whole process, all threads (llvmpipe's and the encoder's included)
+double ProcessCpuSeconds() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
@@ -83,6 +93,7 @@ void RunOurs(benchmark::State& state, bool video) {
   overlay.hud.resize(1);
   Frame frame;
   int64_t frames = 0;
+  const double cpu0 = ProcessCpuSeconds();
   const auto t0 = Clock::now();
   for (auto _ : state) {
     mj_step(m.get(), d.get());
@@ -92,8 +103,10 @@ void RunOurs(benchmark::State& state, bool video) {
     ++frames;
   }
   if (writer) writer->Close();  // the encoder's backlog counts
-  state.counters["fps"] =
-      (video ? g_tally.ours_video : g_tally.ours).Add(frames, Seconds(t0, Clock::now()));
+  Tally& tally = video ? g_tally.ours_video : g_tally.ours;
+  const double cpu = ProcessCpuSeconds() - cpu0;
+  state.counters["fps"] = tally.Add(frames, Seconds(t0, Clock::now()), cpu);
+  state.counters["cpu_ms/frame"] = 1e3 * cpu / frames;
   state.SetLabel(std::to_string(w) + "x" + std::to_string(h) + (video ? " + H.264" : ""));
   std::filesystem::remove(path);
 }
@@ -123,6 +136,7 @@ void BM_RecordLoop(benchmark::State& state) {
   std::vector<unsigned char> rgb(3 * w * h);
   std::vector<float> depth(w * h);
   int64_t frames = 0;
+  const double cpu0 = ProcessCpuSeconds();
   const auto t0 = Clock::now();
   for (auto _ : state) {
     mj_step(m.get(), d.get());
@@ -142,7 +156,9 @@ void BM_RecordLoop(benchmark::State& state) {
     benchmark::DoNotOptimize(rgb.data());
     ++frames;
   }
-  state.counters["fps"] = g_tally.record_loop.Add(frames, Seconds(t0, Clock::now()));
+  const double cpu = ProcessCpuSeconds() - cpu0;
+  state.counters["fps"] = g_tally.record_loop.Add(frames, Seconds(t0, Clock::now()), cpu);
+  state.counters["cpu_ms/frame"] = 1e3 * cpu / frames;
   state.SetLabel(std::to_string(w) + "x" + std::to_string(h));
   mjr_freeContext(&con);
   mjv_freeScene(&scn);
@@ -228,8 +244,13 @@ int main(int argc, char** argv) {
   if (ours > 0 && sample > 0)
     std::printf("ratio SceneRenderer / record sample: %.2f\n", ours / sample);
   if (ours > 0 && loop > 0) std::printf("ratio SceneRenderer / record loop: %.2f\n", ours / loop);
+  std::printf(
+      "CPU per frame (all threads): SceneRenderer %.1f ms, + H.264 video %.1f ms, "
+      "record.cc loop %.1f ms\n",
+      t.ours.CpuMsPerFrame(), t.ours_video.CpuMsPerFrame(), t.record_loop.CpuMsPerFrame());
   if (ours > 0 && video > 0)
-    std::printf("video overhead: %.1f%% more time per frame (%.2f ms)\n",
-                100.0 * (ours / video - 1.0), 1e3 * (1.0 / video - 1.0 / ours));
+    std::printf("video overhead: wall %+.1f%% per frame (%+.2f ms), CPU %+.2f ms per frame\n",
+                100.0 * (ours / video - 1.0), 1e3 * (1.0 / video - 1.0 / ours),
+                t.ours_video.CpuMsPerFrame() - t.ours.CpuMsPerFrame());
   return 0;
 }
