@@ -37,9 +37,9 @@ void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
 }
 
 Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff,
-                                    const Vec3& dp_err, const Vec3& u, double f_des, double f,
+                                    const Vec3& dp_fb, const Vec3& u, double f_des, double f,
                                     double dt) const {
-  s->x_ref += dp_ff + config_.position_gain * dp_err;
+  s->x_ref += dp_ff + dp_fb;
   BoundLead(s, tip);
   s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt);
   return s->x_cmd;

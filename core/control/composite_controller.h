@@ -3,7 +3,7 @@
 // joint servo targets.
 //
 //  - composite law (grip, manipulation): P on position, PI on force, superimposed into one
-//    contact-position deviation: x_ref += Δp_ff + Kp Δp_err;  x_cmd = x_ref + u (Kf e + Ki ∫e),
+//    contact-position deviation: x_ref += Δp_ff + Δp_fb;  x_cmd = x_ref + u (Kf e + Ki ∫e),
 //    e = f_des - f, u the planned force direction. The integral removes static force error.
 //  - hybrid law (exploration): position in the contact tangent plane, force along the normal:
 //    x_ref moves towards the goal projected on the plane ⟂ n at bounded speed;
@@ -20,7 +20,6 @@
 namespace inhand {
 
 struct CompositeConfig {
-  double position_gain = 0.05;   // Kp: share of the pose-error displacement per cycle [-]
   double force_p = 0.002;        // Kf [m/N]
   double force_i = 0.04;         // Ki [m/(N s)]
   double max_force_offset = 0.02;  // bound on |Kf e + Ki ∫e| (anti-windup) [m]
@@ -46,7 +45,8 @@ class CompositeController {
   void StartPosition(FingerLawState* s, const Vec3& tip) const;
 
   // @pre u is unit (or zero: no force channel)
-  Vec3 Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff, const Vec3& dp_err,
+  // dp_fb: the position channel's P correction (Kp applied by the planner), dp_ff the motion
+  Vec3 Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff, const Vec3& dp_fb,
                  const Vec3& u, double f_des, double f, double dt) const;
   // @pre n is unit
   Vec3 Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal, const Vec3& n, double f_des,

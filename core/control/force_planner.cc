@@ -4,7 +4,8 @@
 
 namespace inhand {
 
-ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts) const {
+ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
+                             const Vec3& resultant) const {
   ForcePlan plan;
   const int n = static_cast<int>(contacts.size());
   plan.direction.assign(n, Vec3::Zero());
@@ -21,10 +22,15 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts) const 
   plan.centroid /= m;
 
   std::vector<double> dist(n, 0.0);
+  bool given = false;
   for (int i = 0; i < n; ++i) {
     const Vec3 d = plan.centroid - contacts[i].point;
     dist[i] = d.norm();
     plan.direction[i] = dist[i] > 1e-9 ? Vec3(d / dist[i]) : Vec3::Zero();
+    if (!contacts[i].direction.isZero()) {
+      plan.direction[i] = contacts[i].direction.normalized();
+      given = true;
+    }
   }
   double mean = 0, least = 1e300;
   for (int i : balancing) {
@@ -36,14 +42,18 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts) const 
   const double alpha = std::max(config_.grip_force / mean,
                                 least > 1e-9 ? config_.min_force / least : 0.0);
 
-  // balance the fixed forces: δ = -(UᵀU + λI)⁻¹ Uᵀ b
-  Vec3 b = Vec3::Zero();
+  // balance the fixed forces towards the desired resultant: δ = (UᵀU + λI)⁻¹ Uᵀ (F_d - b)
+  Vec3 b = -resultant;
   for (int i = 0; i < n; ++i)
     if (contacts[i].fixed_force >= 0) b += contacts[i].fixed_force * plan.direction[i];
   Eigen::MatrixXd U(3, m);
   for (int k = 0; k < m; ++k) U.col(k) = plan.direction[balancing[k]];
   const Eigen::MatrixXd A =
       U.transpose() * U + config_.regularization * Eigen::MatrixXd::Identity(m, m);
+  // with given directions the reference is no longer balanced by itself: balance it too
+  Eigen::VectorXd ref(m);
+  for (int k = 0; k < m; ++k) ref[k] = alpha * dist[balancing[k]];
+  if (given) b += U * ref;
   const Eigen::VectorXd delta = -A.ldlt().solve(U.transpose() * b);
 
   // more of the null-space reference where the balance would push a contact below the minimum

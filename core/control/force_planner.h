@@ -9,8 +9,12 @@
 // exploration finger's 0.1 N) push towards p̄ too; the balancing contacts absorb that force in
 // the regularised least-squares sense: f = f_ref + argmin |U δ + b|² + λ|δ|².
 //
-// inputs: contact points (palm frame), optional fixed forces. outputs: per contact a unit
-// direction (the force the finger applies to the object) and a magnitude.
+// The object's weight is unknown, so the resultant the planner aims at is a parameter: zero in
+// the paper; the local controller passes the resultant its object-position feedback asks for
+// (a PI on the vision position error), which the same least squares distributes.
+//
+// inputs: contact points (palm frame), optional fixed forces, desired resultant. outputs: per
+// contact a unit direction (the force the finger applies to the object) and a magnitude.
 #pragma once
 
 #include <vector>
@@ -28,6 +32,9 @@ struct ForcePlannerConfig {
 struct PlannedContact {
   Vec3 point = Vec3::Zero();  // palm frame [m]
   double fixed_force = -1.0;  // >= 0: this contact's force is set, not planned [N]
+  // non-zero: push along this unit direction (e.g. the contact normal estimate) instead of
+  // towards the centroid; the magnitudes then come from the least squares alone
+  Vec3 direction = Vec3::Zero();
 };
 
 struct ForcePlan {
@@ -42,7 +49,8 @@ struct ForcePlan {
 class ForcePlanner {
  public:
   explicit ForcePlanner(const ForcePlannerConfig& config = {}) : config_(config) {}
-  ForcePlan Plan(const std::vector<PlannedContact>& contacts) const;
+  ForcePlan Plan(const std::vector<PlannedContact>& contacts,
+                 const Vec3& resultant = Vec3::Zero()) const;
   const ForcePlannerConfig& config() const { return config_; }
 
  private:

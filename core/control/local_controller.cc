@@ -6,22 +6,22 @@ namespace inhand {
 
 LocalManipulationController::LocalManipulationController(const HandModel& model,
                                                          const LocalControllerConfig& config)
-    : model_(&model),
+    : model_(model),
       config_(config),
       position_planner_(config.position),
       force_planner_(config.force),
       composite_(config.composite),
-      ik_(model, config.ik) {}
+      ik_(model_, config.ik) {}
 
 void LocalManipulationController::Reset(const SensorFrame& frame) {
-  q_des_ = frame.q.cwiseMax(model_->Lower()).cwiseMin(model_->Upper());
+  q_des_ = frame.q.cwiseMax(model_.Lower()).cwiseMin(model_.Upper());
   posture_ = q_des_;
   last_t_ = frame.t;
   for (Finger f : kAllFingers) {
     const int i = Index(f);
-    tip_[i] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+    tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
     state_[i] = FingerLawState{};
-    state_[i].x_ref = state_[i].x_cmd = model_->TipPosition(f, HandModel::Slice(q_des_, f));
+    state_[i].x_ref = state_[i].x_cmd = model_.TipPosition(f, HandModel::Slice(q_des_, f));
     law_[i] = FingerLaw::kHold;
     contact_[i] = tip_[i];
     normal_[i] = direction_[i] = Vec3::Zero();
@@ -33,7 +33,7 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
   const double w = config_.normal_filter;
   for (Finger f : kAllFingers) {
     const int i = Index(f);
-    tip_[i] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+    tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
     const TactileReading& tac = frame.tactile[i];
     if (!tac.in_contact) continue;
     contact_[i] = tac.point;
@@ -41,7 +41,7 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
     // normal estimate from the hand's own geometry: the tip sphere touches the object where
     // both surfaces share a normal, so tip centre -> contact point points into the object
     const Vec3 d = tac.point - tip_[i];
-    if (d.norm() > 0.3 * model_->tip_radius(f)) {
+    if (d.norm() > 0.3 * model_.tip_radius(f)) {
       const Vec3 sample = d.normalized();
       normal_[i] = normal_[i].isZero() ? sample : Vec3(((1 - w) * normal_[i] + w * sample));
       normal_[i].normalize();
@@ -51,7 +51,7 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
 
 ForcePlan LocalManipulationController::PlanForces(
     const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment,
-    std::array<int, kNumFingers>* slot) const {
+    const Vec3& resultant, std::array<int, kNumFingers>* slot) const {
   std::vector<PlannedContact> contacts;
   slot->fill(-1);
   for (Finger f : kAllFingers) {
@@ -62,10 +62,11 @@ ForcePlan LocalManipulationController::PlanForces(
     PlannedContact c;
     c.point = contact_[i];
     if (a.law == FingerLaw::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
+    if (config_.normal_directions) c.direction = normal_[i];
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
   }
-  return force_planner_.Plan(contacts);
+  return force_planner_.Plan(contacts, resultant);
 }
 
 LocalOutput LocalManipulationController::Step(
@@ -75,18 +76,26 @@ LocalOutput LocalManipulationController::Step(
   last_t_ = frame.t;
   UpdateContacts(frame);
 
-  LocalOutput out;
-  std::array<int, kNumFingers> slot;
-  out.plan = PlanForces(frame, assignment, &slot);
-
   // position planner: this cycle's desired motion and the pose error, both as eq. (1)-(2)
-  Pose m_ff = Pose::Identity(), m_err = Pose::Identity();
+  Pose m_ff = Pose::Identity(), m_fb = Pose::Identity();
+  Vec3 resultant = Vec3::Zero();
   if (object.active) {
     m_ff = position_planner_.LimitStep(
         PositionPlanner::ObjectMotion(object.previous, object.target));
-    m_err = position_planner_.LimitStep(
-        PositionPlanner::ObjectMotion(object.estimate, object.target));
+    m_fb = position_planner_.Feedback(object.estimate, object.target);
+    const Vec3 e = object.target.translation() - object.estimate.translation();
+    const double bound = config_.max_resultant;
+    resultant_integral_ += config_.resultant_i * dt * e;
+    if (resultant_integral_.norm() > bound) resultant_integral_ *= bound / resultant_integral_.norm();
+    resultant = config_.resultant_p * e + resultant_integral_;
+    if (resultant.norm() > bound) resultant *= bound / resultant.norm();
+  } else {
+    resultant_integral_.setZero();
   }
+
+  LocalOutput out;
+  std::array<int, kNumFingers> slot;
+  out.plan = PlanForces(frame, assignment, resultant, &slot);
 
   for (Finger f : kAllFingers) {
     const int i = Index(f);
@@ -120,19 +129,19 @@ LocalOutput LocalManipulationController::Step(
 
     switch (a.law) {
       case FingerLaw::kHold:
-        s.x_cmd = model_->TipPosition(f, HandModel::Slice(q_des_, f));
+        s.x_cmd = model_.TipPosition(f, HandModel::Slice(q_des_, f));
         break;
       case FingerLaw::kPosition:
         composite_.Position(&s, a.goal, dt);
         break;
       case FingerLaw::kComposite: {
-        Vec3 dp_ff = Vec3::Zero(), dp_err = Vec3::Zero();
+        Vec3 dp_ff = Vec3::Zero(), dp_fb = Vec3::Zero();
         if (object.active && a.manipulating) {
           const Vec3 p = tac.in_contact ? tac.point : tip_[i];
           dp_ff = PositionPlanner::Displacement(object.estimate, m_ff, p);
-          dp_err = PositionPlanner::Displacement(object.estimate, m_err, p);
+          dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
-        composite_.Composite(&s, tip_[i], dp_ff, dp_err, u, f_des, f_meas, dt);
+        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt);
         fo.direction = u;
         fo.force_desired = f_des;
         break;

@@ -2,8 +2,9 @@
 // sensed frame, the object pose estimate O, the target O' and a law per finger, and returns
 // joint servo targets:
 //
-//   position planner (eqs. 1-2) ─ Δp_ff (the desired motion of this cycle), Δp_err (O⁻¹O')
-//   force planner (Fig. 2)      ─ force direction and magnitude per grip contact
+//   position planner (eqs. 1-2) ─ Δp_ff (the desired motion of this cycle), Δp_fb (share of O⁻¹O')
+//   force planner (Fig. 2)      ─ force direction and magnitude per grip contact, around the
+//                                 resultant a PI on the position error asks for (unknown weight)
 //   composite / hybrid / position law per finger ─ fingertip command x_cmd
 //   damped-least-squares IK per finger, joint limits ─ q_desired
 //
@@ -27,7 +28,14 @@ struct LocalControllerConfig {
   ForcePlannerConfig force;
   CompositeConfig composite;
   IkConfig ik;
+  // the object's weight is unknown: a PI on the vision position error asks the force planner
+  // for a resultant force that holds the object where it should be
+  double resultant_p = 100.0;   // [N/m]
+  double resultant_i = 1000.0;  // [N/(m s)]
+  double max_resultant = 1.5;   // [N]
   double normal_filter = 0.2;   // EMA weight of a new contact-normal sample per tick [-]
+  // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
+  bool normal_directions = false;
   double max_lost_time = 0.5;   // a lost contact's last point stays in the force plan [s]
 };
 
@@ -63,7 +71,10 @@ struct LocalOutput {
 
 class LocalManipulationController {
  public:
+  // keeps its own copy of the model
   LocalManipulationController(const HandModel& model, const LocalControllerConfig& config);
+  LocalManipulationController(const LocalManipulationController&) = delete;
+  LocalManipulationController& operator=(const LocalManipulationController&) = delete;
 
   // starts from the sensed posture: q_desired = q, every law in hold
   void Reset(const SensorFrame& frame);
@@ -80,15 +91,15 @@ class LocalManipulationController {
   const Vec3& normal(Finger f) const { return normal_[Index(f)]; }
   const FingerLawState& law_state(Finger f) const { return state_[Index(f)]; }
   const LocalControllerConfig& config() const { return config_; }
-  const HandModel& model() const { return *model_; }
+  const HandModel& model() const { return model_; }
 
  private:
   void UpdateContacts(const SensorFrame& frame);
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
-                       std::array<int, kNumFingers>* slot) const;
+                       const Vec3& resultant, std::array<int, kNumFingers>* slot) const;
 
-  const HandModel* model_;
+  const HandModel model_;
   LocalControllerConfig config_;
   PositionPlanner position_planner_;
   ForcePlanner force_planner_;
@@ -101,6 +112,7 @@ class LocalManipulationController {
   std::array<FingerLaw, kNumFingers> law_{};
   std::array<Vec3, kNumFingers> tip_{}, contact_{}, normal_{}, direction_{};
   std::array<double, kNumFingers> contact_time_{};
+  Vec3 resultant_integral_ = Vec3::Zero();
   double last_t_ = 0.0;
 };
 

@@ -37,6 +37,18 @@ Pose PositionPlanner::LimitStep(const Pose& M) const {
   return out;
 }
 
+Pose PositionPlanner::Scale(const Pose& M, double kr, double kt) {
+  Pose out = Pose::Identity();
+  out.linear() = RotationFromVector(kr * RotationVector(M.linear()));
+  out.translation() = kt * M.translation();
+  return out;
+}
+
+Pose PositionPlanner::Feedback(const Pose& O, const Pose& O_target) const {
+  return LimitStep(
+      Scale(ObjectMotion(O, O_target), config_.rotation_gain, config_.translation_gain));
+}
+
 std::vector<Vec3> PositionPlanner::Plan(const Pose& O, const Pose& O_target,
                                         const std::vector<Vec3>& contacts) const {
   const Pose M = LimitStep(ObjectMotion(O, O_target));

@@ -20,6 +20,9 @@ namespace inhand {
 struct PositionPlannerConfig {
   double max_step_rotation = 0.004;     // |rotation of M| per cycle [rad]
   double max_step_translation = 0.0005; // |translation of M| per cycle [m]
+  // P on position: the share of the pose error O^-1 O' corrected per cycle [-]
+  double rotation_gain = 0.05;
+  double translation_gain = 0.05;
 };
 
 class PositionPlanner {
@@ -34,6 +37,10 @@ class PositionPlanner {
   // neither exceeds its per-cycle bound
   Pose LimitStep(const Pose& M) const;
 
+  // a share of M: rotation vector times kr, translation times kt
+  static Pose Scale(const Pose& M, double kr, double kt);
+  // the position channel's correction this cycle: LimitStep(Scale(O^-1 O', gains))
+  Pose Feedback(const Pose& O, const Pose& O_target) const;
   // Δp_i = O M_limited O^-1 p_i - p_i for each contact point
   std::vector<Vec3> Plan(const Pose& O, const Pose& O_target,
                          const std::vector<Vec3>& contacts) const;

@@ -26,11 +26,11 @@ std::unique_ptr<Controller> BuildJointGrasp(const Reader& r, const HandModel& mo
   c.close_speed = r.Double("close_speed", c.close_speed, Range::OpenClosed(0, 20));
   c.grip_force = r.Double("grip_force", c.grip_force, Range::OpenClosed(0, 50));
   c.force_gain = r.Double("force_gain", c.force_gain, Range::Closed(0, 100));
-  c.max_squeeze = r.Double("max_squeeze", c.max_squeeze, Range::Closed(0, 2));
+  c.damping = r.Double("damping", c.damping, Range::OpenClosed(0, 1));
   c.stable_tolerance = r.Double("stable_tolerance", c.stable_tolerance, Range::OpenClosed(0, 10));
   c.stable_time = r.Double("stable_time", c.stable_time, Range::Closed(0, 60));
   r.Finish();
-  return std::make_unique<JointGrasp>(c);
+  return std::make_unique<JointGrasp>(c, model);
 }
 
 // keys of a per-finger mapping must be finger letters of this hand
@@ -170,6 +170,8 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   l.force.regularization =
       r.Double("force_regularization", l.force.regularization, Range::OpenClosed(0, 100));
   l.normal_filter = r.Double("normal_filter", l.normal_filter, Range::OpenClosed(0, 1));
+  l.normal_directions =
+      r.Choice("force_direction", "centroid", {"centroid", "normal"}) == "normal";
   l.max_lost_time = r.Double("max_lost_time", l.max_lost_time, Range::Closed(0, 10));
   c.explore_force = r.Double("explore_force", c.explore_force, Range::Closed(0, 10));
   c.pose_filter_time = r.Double("pose_filter_time", c.pose_filter_time, Range::Closed(0, 10));
@@ -181,11 +183,17 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
       pos.Double("max_step_rotation", l.position.max_step_rotation, Range::OpenClosed(0, 1));
   l.position.max_step_translation =
       pos.Double("max_step_translation", l.position.max_step_translation, Range::OpenClosed(0, 0.1));
+  l.position.rotation_gain =
+      pos.Double("rotation_gain", l.position.rotation_gain, Range::Closed(0, 1));
+  l.position.translation_gain =
+      pos.Double("translation_gain", l.position.translation_gain, Range::Closed(0, 1));
+  l.resultant_p = pos.Double("resultant_p", l.resultant_p, Range::Closed(0, 1e5));
+  l.resultant_i = pos.Double("resultant_i", l.resultant_i, Range::Closed(0, 1e6));
+  l.max_resultant = pos.Double("max_resultant", l.max_resultant, Range::Closed(0, 20));
   pos.Finish();
 
   const Reader comp = r.MapOr("composite");
   CompositeConfig& k = l.composite;
-  k.position_gain = comp.Double("position_gain", k.position_gain, Range::Closed(0, 10));
   k.force_p = comp.Double("force_p", k.force_p, Range::Closed(0, 1));
   k.force_i = comp.Double("force_i", k.force_i, Range::Closed(0, 10));
   k.max_force_offset =

@@ -12,7 +12,7 @@ constexpr std::array<bool, kNumFingers> kAll = {true, true, true, true};
 
 ManipulationController::ManipulationController(const HandModel& model,
                                                const ManipulationConfig& config)
-    : local_(model, config.local), config_(config), model_(&model) {}
+    : local_(model, config.local), config_(config), model_(&local_.model()) {}
 
 void ManipulationController::Reset(const SensorFrame& first) {
   local_.Reset(first);
@@ -419,10 +419,11 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
   if (object_) {
     Vec3 r, p;
     object_->Desired(&r, &p);
-    cmd.motion_active = !object_->Done();
+    cmd.motion_active = true;
     cmd.motion_rotation = motion_base_rotation_ + r;
     cmd.motion_translation = motion_base_translation_ + p;
   } else {
+    cmd.motion_active = regrasp_active_;
     cmd.motion_rotation = motion_base_rotation_;
     cmd.motion_translation = motion_base_translation_;
   }

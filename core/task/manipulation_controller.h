@@ -16,6 +16,8 @@
 //
 // inputs: SensorFrame. outputs: ControlCommand (q_desired, roles, primitives, desired forces,
 // phase, FSM state, desired motion, target pose). Sees the HandModel and the frame only.
+// motion_active stays set for a whole manipulate task (settling included) and a whole regrasp
+// task; the desired rotation of a regrasp task is cumulative since its start.
 #pragma once
 
 #include <array>
@@ -74,6 +76,7 @@ struct ManipulationConfig {
 
 class ManipulationController final : public Controller {
  public:
+  // keeps its own copy of the model
   ManipulationController(const HandModel& model, const ManipulationConfig& config);
 
   void Reset(const SensorFrame& first) override;
@@ -106,7 +109,7 @@ class ManipulationController final : public Controller {
 
   LocalManipulationController local_;
   ManipulationConfig config_;
-  const HandModel* model_;
+  const HandModel* model_;  // local_'s copy
 
   int phase_ = kPhaseIdle;
   double phase_t_ = 0.0, task_t_ = 0.0, action_t_ = 0.0, stable_since_ = -1.0,

@@ -47,17 +47,15 @@ TEST(CompositeController, IntegralRemovesAConstantForceOffset) {
 }
 
 TEST(CompositeController, PositionChannelMovesTheReference) {
-  CompositeConfig c;
-  c.position_gain = 0.5;
-  const CompositeController law(c);
+  const CompositeController law;
   FingerLawState s;
   const Vec3 tip(0.1, 0, 0.05);
   s.x_cmd = tip;
   law.StartForce(&s, tip, Vec3::Zero());
-  // no force channel (zero direction): the command is tip + ff + Kp err
+  // no force channel (zero direction): the command is tip + ff + fb
   const Vec3 x = law.Composite(&s, tip, Vec3(0, 0.001, 0), Vec3(0, 0, 0.002), Vec3::Zero(), 1.0,
                                0.0, 0.002);
-  EXPECT_TRUE(x.isApprox(tip + Vec3(0, 0.001, 0.001)));
+  EXPECT_TRUE(x.isApprox(tip + Vec3(0, 0.001, 0.002)));
 }
 
 TEST(CompositeController, HybridSlidesInTheTangentPlaneAndHoldsTheForce) {

@@ -1,0 +1,45 @@
+# The local manipulation controller and the grasp of the paper's set-ups (Fig. 3, Fig. 5),
+# shared by the fig* scenarios: set contact points around the place the human holds the object
+# (centre (0.085, 0, 0.055)), gains and limits. Scenarios include this file and add tasks.
+controller:
+  type: manipulation
+  grip_force: 1.0            # mean planned grip force [N]
+  force_direction: normal    # along the tip-geometry contact normal (centroid: the paper's)
+  force_regularization: 0.01
+  min_force: 0.4             # [N]
+  explore_force: 0.1         # exploration finger's contact force [N]
+  pose_filter_time: 0.03     # vision low-pass [s]
+  auto_replan: true
+  position:
+    max_step_rotation: 0.004     # rad per cycle
+    max_step_translation: 0.0005 # m per cycle
+    rotation_gain: 0.01          # share of the orientation error corrected per cycle
+    translation_gain: 0.03
+    resultant_p: 100             # N/m: position error -> desired resultant force
+    resultant_i: 1000            # N/(m s)
+    max_resultant: 1.5           # N
+  composite:
+    force_p: 0.002
+    force_i: 0.04
+    max_force_offset: 0.02
+    max_lead: 0.008
+    tangent_gain: 3.0
+    max_speed: 0.04
+  ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
+  convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
+  grasp:
+    # fingertip centres where the set contacts are expected (palm frame) [m]
+    points:
+      T: [0.0972, 0.0, 0.0201]
+      F: [0.0813, 0.0221, 0.0845]
+      M: [0.0760, 0.0, 0.0909]
+      R: [0.0813, -0.0221, 0.0845]
+    standoff: 0.015
+    overshoot: 0.015
+    stable_time: 0.3
+    release_wait: 0.4
+    posture:
+      T: [0.0, 0.356, 0.460, 0.505]
+      F: [0.314, 0.430, 0.598, 0.632]
+      M: [0.0, 0.355, 0.653, 0.691]
+      R: [-0.314, 0.430, 0.598, 0.632]
