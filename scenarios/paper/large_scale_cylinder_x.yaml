@@ -1,0 +1,27 @@
+# Large-scale rotation (paper §II.C): ten regrasp cycles of 4 x 10 deg. R, M, F and
+# T in turn become the exploration finger (0.1 N), slide back to their comfortable contact
+# while the other three rotate the sphere 10 deg about x, and grip again.
+# Acceptance (ground truth): cumulative rotation about x >= pi, no drop.
+include: [../common/hand.yaml, local_controller.yaml]
+name: large_scale_cylinder_x
+description: repeated regrasp cycles rotate the cylinder by more than pi about its axis (x)
+seed: 1
+duration: 75.0
+object:
+  shape: cylinder
+  radius: 0.025
+  height: 0.09
+  rpy: [0.0, 1.5707963267948966, 0.0]
+  mass: 0.08
+  friction: [1.0, 0.005, 0.0001]
+  position: [0.085, 0.0, 0.055]
+  human: {holds: true, release_on_request: true, release_delay: 0.2}
+controller:
+  tasks:
+    - {type: hold, duration: 0.5}
+    - type: regrasp
+      cycles: 5
+      step_rotation: [0.1745, 0.0, 0.0]
+      step_duration: 1.0
+      action_timeout: 2.0
+    - {type: hold, duration: 1.0}
