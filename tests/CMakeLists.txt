@@ -1,5 +1,5 @@
 include(GoogleTest)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/CMakeLists.txt)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/CMakeLists.txt AND NOT INHAND_SKIP_CONTROLLER_TESTS)
   add_subdirectory(controller)
 endif()
 if(NOT INHAND_CONTROLLER_ONLY)

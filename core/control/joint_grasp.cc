@@ -5,12 +5,12 @@
 
 namespace inhand {
 
-JointGrasp::JointGrasp(const JointGraspConfig& config) : config_(config) {}
+JointGrasp::JointGrasp(const JointGraspConfig& config, const HandModel& model)
+    : config_(config), model_(model) {}
 
 void JointGrasp::Reset(const SensorFrame& first) {
   q_des_ = first.q;
   touched_.fill(false);
-  squeeze_.fill(0.0);
   last_t_ = first.t;
   stable_since_ = -1.0;
   phase_ = kApproach;
@@ -20,36 +20,60 @@ ControlCommand JointGrasp::Step(const SensorFrame& frame) {
   const double dt = std::max(0.0, frame.t - last_t_);
   last_t_ = frame.t;
   ControlCommand cmd;
+
+  // centroid of the sensed contact points: the push direction of every touching finger
+  Vec3 centroid = Vec3::Zero();
+  int touching = 0;
+  for (const TactileReading& t : frame.tactile) {
+    if (!t.in_contact) continue;
+    centroid += t.point;
+    ++touching;
+  }
+  if (touching) centroid /= touching;
+
   bool all_stable = true;
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     const TactileReading& tac = frame.tactile[i];
     touched_[i] = touched_[i] || tac.in_contact;
-    auto joints = q_des_.segment<kJointsPerFinger>(i * kJointsPerFinger);
-    const auto close = config_.q_close.segment<kJointsPerFinger>(i * kJointsPerFinger);
+    FingerJoints qf = HandModel::Slice(q_des_, f);
     if (!touched_[i]) {
       // approach: move towards the closing posture at a bounded joint speed
       const double step = config_.close_speed * dt;
-      joints += (close - joints).cwiseMax(-step).cwiseMin(step);
+      const FingerJoints close = HandModel::Slice(config_.q_close, f);
+      qf += (close - qf).cwiseMax(-step).cwiseMin(step);
       all_stable = false;
+    } else if (phase_ == kStable) {
+      // hold: the grasp is stable; the servos keep the posture that made it (no more force
+      // integration, so the weight the human hands over cannot wind the fingers off the object)
+      cmd.finger[i].role = FingerRole::kGrip;
+      cmd.finger[i].force_desired = config_.grip_force;
     } else {
-      // squeeze: integral on the force error, spread over the three flexion joints
+      // squeeze: integral on the force error along the direction to the contact centroid
       const double err = config_.grip_force - tac.force;
-      squeeze_[i] = std::clamp(squeeze_[i] + config_.force_gain * err * dt, -config_.max_squeeze,
-                               config_.max_squeeze);
+      Vec3 dir = centroid - tac.point;
+      if (!tac.in_contact || touching < 2 || dir.norm() < 1e-4) {
+        // lost touch or alone: keep closing along the finger's own closing direction
+        dir = model_.TipPosition(f, HandModel::Slice(config_.q_close, f)) -
+              model_.TipPosition(f, HandModel::Slice(frame.q, f));
+      }
+      if (dir.norm() > 1e-9) {
+        const Vec3 dx = config_.force_gain * err * dt * dir.normalized();
+        const TipJacobian J = model_.Jacobian(f, HandModel::Slice(frame.q, f));
+        const Eigen::Matrix3d a =
+            J * J.transpose() + config_.damping * config_.damping * Eigen::Matrix3d::Identity();
+        qf += J.transpose() * a.ldlt().solve(dx);
+      }
       all_stable = all_stable && tac.in_contact &&
                    std::abs(err) <= config_.stable_tolerance * config_.grip_force;
       cmd.finger[i].role = FingerRole::kGrip;
       cmd.finger[i].force_desired = config_.grip_force;
     }
+    qf = qf.cwiseMax(model_.Lower(f)).cwiseMin(model_.Upper(f));
+    HandModel::Place(f, qf, &q_des_);
     cmd.finger[i].primitive = touched_[i] ? 2 : 1;
   }
-  // the squeeze offset acts on top of the posture reached at touch
   cmd.q_desired = q_des_;
-  for (int i = 0; i < kNumFingers; ++i)
-    for (int j = 1; j < kJointsPerFinger; ++j)
-      cmd.q_desired[i * kJointsPerFinger + j] += squeeze_[i] / 3.0;
-  cmd.q_desired = cmd.q_desired.cwiseMax(config_.lower).cwiseMin(config_.upper);
 
   const bool all_touched = std::all_of(touched_.begin(), touched_.end(), [](bool b) { return b; });
   if (all_touched && phase_ == kApproach) phase_ = kSqueeze;

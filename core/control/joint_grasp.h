@@ -1,16 +1,19 @@
-// JointGrasp: the simplest grasp that works on an unknown object, in joint space only.
-// Each finger closes from where it starts towards a closing posture until its fingertip
-// touches; then an integral law on the sensed normal force moves its flexion joints until the
-// force is the desired grip force. No Cartesian planning: the baseline the full local
-// manipulation controller is measured against, and the grasp of the first hold scenarios.
+// JointGrasp: the simplest grasp that works on an unknown object. Each finger closes in joint
+// space from where it starts towards a closing posture until its fingertip touches; then an
+// integral law on the sensed normal force pushes the fingertip towards the centroid of the
+// sensed contact points (mapped to the joints through the tip Jacobian, damped least squares)
+// until the force is the desired grip force. No object motion, no planning: the baseline the
+// full local manipulation controller is measured against, and the grasp of the hold scenarios.
+// Once the grasp is stable the posture is held (stiffness through the joint servos).
 //
-// inputs: SensorFrame.q, SensorFrame.tactile[i].{in_contact, force}
+// inputs: SensorFrame.q, SensorFrame.tactile[i].{in_contact, point, force}
 // outputs: q_desired, per-finger role (grip once touching) and desired force, release_object
 // once every finger has held its force within tolerance for `stable_time`.
 #pragma once
 
 #include <array>
 
+#include "core/model/hand_model.h"
 #include "core/task/controller.h"
 
 namespace inhand {
@@ -19,16 +22,15 @@ struct JointGraspConfig {
   JointVector q_close = JointVector::Zero();  // where they head until they touch [rad]
   double close_speed = 0.6;                   // joint speed while approaching [rad/s]
   double grip_force = 1.0;                    // desired normal force per finger [N]
-  double force_gain = 0.15;                   // integral gain [rad/(N s)]
-  double max_squeeze = 0.35;                  // bound on the integral's joint offset [rad]
+  double force_gain = 0.02;                   // integral gain [m/(N s)] along the push direction
+  double damping = 0.01;                      // DLS damping of the Jacobian inverse [m]
   double stable_tolerance = 0.3;              // |f - f_des| / f_des for "stable" [-]
   double stable_time = 0.3;                   // [s]
-  JointVector lower = JointVector::Constant(-3.2), upper = JointVector::Constant(3.2);
 };
 
 class JointGrasp final : public Controller {
  public:
-  explicit JointGrasp(const JointGraspConfig& config);
+  JointGrasp(const JointGraspConfig& config, const HandModel& model);
   void Reset(const SensorFrame& first) override;
   ControlCommand Step(const SensorFrame& frame) override;
   std::string Describe() const override;
@@ -38,9 +40,9 @@ class JointGrasp final : public Controller {
 
  private:
   JointGraspConfig config_;
+  HandModel model_;
   JointVector q_des_ = JointVector::Zero();
   std::array<bool, kNumFingers> touched_{};
-  std::array<double, kNumFingers> squeeze_{};  // flexion offset from the integral law [rad]
   double last_t_ = 0.0, stable_since_ = -1.0;
   int phase_ = kApproach;
 };

@@ -153,6 +153,8 @@ void ReadHand(const Reader& r, HandSpec* h) {
   h->damping = r.Double("damping", h->damping, Range::Closed(0, 100));
   h->armature = r.Double("armature", h->armature, Range::Closed(0, 1));
   h->friction = r.Double("friction", h->friction, Range::OpenClosed(0, 10));
+  h->pad_condim = r.Int("pad_condim", h->pad_condim, Range::Closed(3, 6));
+  if (h->pad_condim == 5) r.FailAt("pad_condim", "must be 3, 4 or 6");
   h->tactile_threshold = r.Double("tactile_threshold", h->tactile_threshold, Range::Closed(0, 10));
   r.Finish();
 }

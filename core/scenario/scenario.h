@@ -32,6 +32,9 @@ struct HandSpec {
   double damping = 0.05;                  // joint damping [N m s / rad]
   double armature = 0.0005;               // [kg m^2]
   double friction = 1.0;                  // fingertip sliding friction coefficient
+  // contact model at the fingertip pads: 3 point contact with friction, 4 adds torsional
+  // friction (a soft pad), 6 adds rolling friction
+  int pad_condim = 4;
   double tactile_threshold = 0.02;        // smallest force a pad reports as contact [N]
 };
 

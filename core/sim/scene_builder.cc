@@ -63,7 +63,7 @@ void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::HandSpec& hand) {
                                  "' uses a mesh; only sphere, cylinder and box are supported");
     }
     l << " class=\"" << (pad ? "pad" : "hand") << "\"";
-    if (pad) l << " friction=\"" << hand.friction << " 0.005 0.0001\"";
+    if (pad) l << " condim=\"" << hand.pad_condim << "\" friction=\"" << hand.friction << " 0.005 0.0001\"";
     l << "/>\n";
   }
 }
@@ -189,7 +189,7 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
               "rgba=\"0.55 0.57 0.6 1\" solref=\"0.004 1\"/></default>\n";
   x.Line() << "<default class=\"pad\"><geom contype=\"1\" conaffinity=\"0\" condim=\"4\" "
               "rgba=\"0.25 0.27 0.3 1\" solref=\"0.004 1\" solimp=\"0.9 0.95 0.001\"/></default>\n";
-  x.Line() << "<default class=\"object\"><geom contype=\"2\" conaffinity=\"1\" condim=\"4\" "
+  x.Line() << "<default class=\"object\"><geom contype=\"2\" conaffinity=\"1\" condim=\"3\" "
               "rgba=\"0.85 0.55 0.2 1\" solref=\"0.004 1\"/></default>\n";
   --x.depth;
   x.Line() << "</default>\n";

@@ -10,6 +10,8 @@ namespace inhand::sim {
 namespace {
 
 thread_local std::string g_last_warning;
+constexpr double kMaxObjectDistance = 5.0;  // [m]
+constexpr double kMaxObjectSpeed = 50.0;    // [m/s]
 
 void OnMujocoError(const char* msg) { throw SimError(std::string("MuJoCo error: ") + msg); }
 void OnMujocoWarning(const char* msg) { g_last_warning = msg; }
@@ -127,6 +129,18 @@ void World::CheckHealth() const {
     if (!std::isfinite(d->qpos[i]))
       throw SimError("simulation diverged at t=" + std::to_string(d->time) +
                      " s: non-finite qpos[" + std::to_string(i) + "]");
+  }
+  // MuJoCo only flags values beyond 1e10; a hand-sized scene has blown up long before that
+  const mjtNum* p = d->qpos + object_qpos_;
+  const mjtNum* v = d->qvel + object_qvel_;
+  const double dist = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (dist > kMaxObjectDistance || speed > kMaxObjectSpeed) {
+    throw SimError("simulation diverged at t=" + std::to_string(d->time) + " s: the object is " +
+                   std::to_string(dist) + " m from the palm moving at " + std::to_string(speed) +
+                   " m/s (limits " + std::to_string(kMaxObjectDistance) + " m, " +
+                   std::to_string(kMaxObjectSpeed) +
+                   " m/s; try a smaller physics.timestep or smaller disturbances)");
   }
 }
 

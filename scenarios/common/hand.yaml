@@ -6,6 +6,10 @@ physics:
   timestep: 0.001          # s
   integrator: implicit
   cone: pyramidal          # the paper: Coulomb friction cones as four-sided pyramids
+  # MuJoCo's soft friction creeps under a sustained tangential load (with impratio 1 a held
+  # 50 g sphere slides out of a 1 N fingertip grasp within 3 s); 10 makes the friction
+  # constraint stiffer than the normal one and the creep goes away (< 4 mm over 5 s)
+  impratio: 10
   iterations: 50
 hand:
   urdf: hand/inhand_hand.urdf

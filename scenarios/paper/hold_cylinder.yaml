@@ -1,16 +1,16 @@
-# Foundation scenario: the human holds the cylinder (r 2.5 cm, h 9 cm, axis along the palm normal), the fingers close on it with the
+# Foundation scenario: the human holds the cylinder (r 2.5 cm, h 9 cm, axis along y, across the fingers), the fingers close on it with the
 # joint-space grasp, the human lets go once the grasp is stable, and the hand holds it.
 # Acceptance (ground truth): moves < 1 cm after release, never drops.
 include: ../common/hand.yaml
 name: hold_cylinder
 description: JointGrasp closes on a held cylinder; the human releases it; hold for 5 s
 seed: 1
-duration: 6.5
+duration: 7.0
 object:
   shape: cylinder
   radius: 0.025
   height: 0.09
-  rpy: [0.0, 1.5707963267948966, 0.0]
+  rpy: [1.5707963267948966, 0.0, 0.0]
   mass: 0.08
   friction: [1.0, 0.005, 0.0001]
   position: [0.085, 0.0, 0.055]
@@ -19,7 +19,7 @@ controller:
   type: joint_grasp
   grip_force: 1.0
   close_speed: 0.8
-  force_gain: 0.3
+  force_gain: 0.02
   q_close:
     T: [0.0, 0.356, 0.460, 0.505]
     F: [0.314, 0.430, 0.598, 0.632]

@@ -1,0 +1,98 @@
+// The YAML side of the task description: bad CTasks and controller blocks fail with the file,
+// the line and the key path of the problem.
+#include "core/scenario/controller_yaml.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/controller/test_util.h"
+
+namespace inhand::scenario {
+namespace {
+
+constexpr const char* kGrasp = R"(type: manipulation
+grasp:
+  points: {T: [0.097, 0, 0.02], F: [0.081, 0.022, 0.084], M: [0.076, 0, 0.091], R: [0.081, -0.022, 0.084]}
+)";
+
+// builds the controller from `text` (a controller block, file "task.yaml"); returns the error
+std::string Error(const std::string& text) {
+  auto sources = std::make_shared<Sources>();
+  sources->main_file = "task.yaml";
+  const Reader r(YAML::Load(text), "controller", sources, nullptr);
+  try {
+    BuildController(r, testing::Hand());
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ControllerYaml, BuildsAManipulationController) {
+  EXPECT_EQ(Error(std::string(kGrasp) + R"(tasks:
+  - {type: hold, duration: 1}
+  - type: manipulate
+    motion: [{rotation: [0.2, 0, 0], duration: 2}]
+  - {type: regrasp, cycles: 2}
+)"),
+            "");
+}
+
+TEST(ControllerYaml, UnknownPrimitiveNamesFileAndLine) {
+  const std::string e = Error(std::string(kGrasp) + R"(tasks:
+  - type: ctask
+    fingers:
+      R:
+        - {primitive: wiggle, until: time, duration: 1}
+)");
+  EXPECT_NE(e.find("task.yaml:8: controller.tasks[0].fingers.R[0].primitive: must be one of"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ControllerYaml, FingerNotInTheHand) {
+  const std::string e = Error(std::string(kGrasp) + R"(tasks:
+  - type: ctask
+    fingers:
+      X:
+        - {primitive: hybrid, until: reached}
+)");
+  EXPECT_NE(e.find("task.yaml:8: controller.tasks[0].fingers.X: 'X' is not a finger"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ControllerYaml, UnreachableStateAndMissingTransition) {
+  std::string e = Error(std::string(kGrasp) + R"(tasks:
+  - type: ctask
+    fingers:
+      R:
+        - primitive: hybrid
+          entry: {contact: true, role: explore}
+          until: reached
+)");
+  EXPECT_NE(e.find("task.yaml:9: controller.tasks[0].fingers.R[0].entry: entry state "
+                   "{contact, explore} is unreachable"),
+            std::string::npos)
+      << e;
+  e = Error(std::string(kGrasp) + R"(tasks:
+  - type: ctask
+    fingers:
+      M:
+        - {primitive: hybrid}
+        - {primitive: composite, entry: {role: explore}, until: force_settled}
+)");
+  EXPECT_NE(e.find("task.yaml:8: controller.tasks[0].fingers.M[0].until: missing transition"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ControllerYaml, EveryFingerNeedsASetPoint) {
+  const std::string e = Error(R"(type: manipulation
+grasp:
+  points: {T: [0.097, 0, 0.02], F: [0.081, 0.022, 0.084], M: [0.076, 0, 0.091]}
+)");
+  EXPECT_NE(e.find("controller.grasp.points.R: missing"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace inhand::scenario

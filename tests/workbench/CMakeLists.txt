@@ -1,0 +1,22 @@
+# workbench tests: the simulation, scenarios, the run loop, the CLI
+add_executable(workbench_tests
+  agreement_test.cc scenario_test.cc trace_test.cc run_test.cc)
+target_link_libraries(workbench_tests PRIVATE inhand_workbench GTest::gtest_main)
+target_compile_definitions(workbench_tests PRIVATE
+  INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}"
+  INHAND_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  INHAND_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+gtest_discover_tests(workbench_tests PROPERTIES LABELS workbench
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+# the command line as a user types it
+add_test(NAME cli_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke_test.sh $<TARGET_FILE:inhand> ${INHAND_SOURCE_DIR})
+set_tests_properties(cli_smoke PROPERTIES LABELS "workbench;cli" TIMEOUT 300)
+
+if(INHAND_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_workbench bench_workbench.cc)
+  target_link_libraries(bench_workbench PRIVATE inhand_workbench benchmark::benchmark)
+  target_compile_definitions(bench_workbench PRIVATE INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+endif()

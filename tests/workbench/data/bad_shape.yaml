@@ -1,0 +1,3 @@
+name: bad_shape
+object:
+  shape: torus

@@ -1,0 +1,4 @@
+name: malformed
+object:
+  shape: sphere
+  mass: [0.05

@@ -1,0 +1,2 @@
+name: missing_include
+include: no_such_base.yaml

@@ -1,0 +1,3 @@
+name: missing_urdf
+hand:
+  urdf: hand/no_such_hand.urdf

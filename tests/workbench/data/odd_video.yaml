@@ -1,0 +1,3 @@
+name: odd_video
+outputs:
+  width: 641

@@ -1,0 +1,4 @@
+name: unknown_key
+object:
+  shape: sphere
+  masss: 0.05
