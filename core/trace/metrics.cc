@@ -78,7 +78,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
   // tracking of the desired object motion, from the true pose
   const bool active = active_ >= 0 && r[active_] > 0.5;
   if (active && !was_active_) motion_start_pos_ = pos;
-  if (active && rel_ >= 0 && des_rot_ >= 0) {
+  if (active && rel_ >= 0 && des_rot_ >= 0 && !dropped_) {
     const Vec3 des(r[des_rot_], r[des_rot_ + 1], r[des_rot_ + 2]);
     const Vec3 act(r[rel_], r[rel_ + 1], r[rel_ + 2]);
     const double e = GeodesicAngle(RotationFromVector(des), RotationFromVector(act));
