@@ -88,29 +88,61 @@ YAML::Node LoadWithIncludes(const std::string& path, int depth, int line, const 
   return Merge(merged, self);
 }
 
+// "tasks[2]" -> ("tasks", 2); "mass" -> ("mass", -1)
+std::pair<std::string, int> SplitIndex(const std::string& seg) {
+  const auto open = seg.find('[');
+  if (open == std::string::npos || seg.back() != ']') return {seg, -1};
+  const std::string digits = seg.substr(open + 1, seg.size() - open - 2);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+    return {seg, -2};
+  return {seg.substr(0, open), std::stoi(digits)};
+}
+
 void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sources) {
+  const std::string where = "--set " + o.key + "=" + o.value;
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set", index, o.key, "malformed value '" + o.value + "': " + e.msg);
+    throw ScenarioError(where, index, o.key, "malformed value: " + e.msg);
   }
   std::vector<std::string> parts;
   std::stringstream ss(o.key);
   for (std::string p; std::getline(ss, p, '.');) {
-    if (p.empty()) throw ScenarioError("--set", index, o.key, "empty key segment");
+    if (p.empty()) throw ScenarioError(where, index, o.key, "empty key segment");
     parts.push_back(p);
   }
+  // walk (and create) mappings; "name[i]" selects an existing list element
   YAML::Node cur = root;
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = cur[parts[i]];
-    if (next && !next.IsMap())
-      throw ScenarioError("--set", index, o.key, "'" + parts[i] + "' is not a mapping");
-    if (!next) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    cur.reset(cur[parts[i]]);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const auto [key, item] = SplitIndex(parts[i]);
+    if (item == -2) throw ScenarioError(where, index, o.key, "bad list index in '" + parts[i] + "'");
+    const bool last = i + 1 == parts.size();
+    if (item < 0) {
+      if (last) {
+        cur[key] = value;
+        break;
+      }
+      YAML::Node next = cur[key];
+      if (next && !next.IsMap())
+        throw ScenarioError(where, index, o.key, "'" + key + "' is not a mapping");
+      if (!next) cur[key] = YAML::Node(YAML::NodeType::Map);
+      cur.reset(cur[key]);
+      continue;
+    }
+    YAML::Node list = cur[key];
+    if (!list || !list.IsSequence() || item >= static_cast<int>(list.size()))
+      throw ScenarioError(where, index, o.key,
+                          "'" + key + "' has no element " + std::to_string(item));
+    if (last) {
+      list[item] = value;
+      break;
+    }
+    YAML::Node next = list[item];
+    if (!next.IsMap()) throw ScenarioError(where, index, o.key, "'" + parts[i] + "' is not a mapping");
+    cur.reset(next);
   }
-  cur[parts.back()] = value;
-  sources->by_path[o.key] = "--set " + o.key + "=" + o.value;
+  sources->by_path[o.key] = where;
 }
 
 std::string ResolveModelFile(const Reader& r, const std::string& key, const std::string& given) {

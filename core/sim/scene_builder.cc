@@ -137,7 +137,7 @@ void EmitObject(Xml& x, const scenario::ObjectSpec& o) {
   ++x.depth;
   x.Line() << "<freejoint name=\"object\"/>\n";
   auto& l = x.Line() << "<geom name=\"" << SceneNames::kObjectGeom << "\" class=\"object\" type=\""
-                     << o.shape << "\" size=\"";
+                     << o.shape << "\" material=\"object\" size=\"";
   if (o.shape == "sphere") {
     l << o.size.x();
   } else if (o.shape == "cylinder" || o.shape == "capsule") {
@@ -197,6 +197,10 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   x.Line() << "  <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.92 0.92 0.92\" "
               "rgb2=\"0.82 0.82 0.82\" width=\"256\" height=\"256\"/>\n";
   x.Line() << "  <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n";
+  // a checker on the object makes its rotation visible in the video
+  x.Line() << "  <texture name=\"object\" type=\"cube\" builtin=\"checker\" rgb1=\"0.9 0.6 0.2\" "
+              "rgb2=\"0.55 0.3 0.1\" width=\"64\" height=\"64\"/>\n";
+  x.Line() << "  <material name=\"object\" texture=\"object\" texuniform=\"false\"/>\n";
   x.Line() << "</asset>\n";
   x.Line() << "<worldbody>\n";
   ++x.depth;

@@ -10,8 +10,8 @@ namespace inhand::sim {
 namespace {
 
 thread_local std::string g_last_warning;
-constexpr double kMaxObjectDistance = 5.0;  // [m]
-constexpr double kMaxObjectSpeed = 50.0;    // [m/s]
+constexpr double kMaxObjectDistance = 100.0;  // [m]
+constexpr double kMaxObjectSpeed = 100.0;     // [m/s]
 
 void OnMujocoError(const char* msg) { throw SimError(std::string("MuJoCo error: ") + msg); }
 void OnMujocoWarning(const char* msg) { g_last_warning = msg; }

@@ -6,10 +6,12 @@ physics:
   timestep: 0.001          # s
   integrator: implicit
   cone: pyramidal          # the paper: Coulomb friction cones as four-sided pyramids
-  # MuJoCo's soft friction creeps under a sustained tangential load (with impratio 1 a held
-  # 50 g sphere slides out of a 1 N fingertip grasp within 3 s); 10 makes the friction
-  # constraint stiffer than the normal one and the creep goes away (< 4 mm over 5 s)
+  # MuJoCo's soft friction creeps under a sustained tangential load: with impratio 1 a held
+  # 50 g sphere slides out of a 1 N fingertip grasp within 3 s; impratio 10 (friction stiffer
+  # than the normal constraint) slows that to ~30 s, and the no-slip post-pass removes it
+  # (60 s hold: 3.8 mm displacement, no drop)
   impratio: 10
+  noslip_iterations: 5
   iterations: 50
 hand:
   urdf: hand/inhand_hand.urdf
