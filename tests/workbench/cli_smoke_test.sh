@@ -36,5 +36,24 @@ grep -q "first divergence at t=" diff.txt || fail "diff must name the first dive
 "$bin" run "$scn" --out run3 --quiet --set object.mass=-3 2>err.txt; rc=$?
 [ $rc -eq 2 ] || fail "bad override must exit 2, got $rc"
 grep -q "object.mass: must be" err.txt || fail "override message: $(cat err.txt)"
+# video, figures, then the same run re-rendered from its trace and re-plotted
+"$bin" run "$scn" --out vid --quiet --set duration=1.0 --set outputs.video=true \
+  --set outputs.width=160 --set outputs.height=120 --set outputs.fps=20 || fail "run with video"
+[ -f vid/video.mp4 ] && [ ! -e vid/video.partial.mp4 ] || fail "video.mp4 missing or partial left"
+ls vid/figures/*.svg >/dev/null 2>&1 || fail "a run writes figures"
+if command -v ffprobe >/dev/null; then
+  info=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries \
+    stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 vid/video.mp4)
+  [ "$info" = "h264,160,120,yuv420p,21" ] || fail "ffprobe says '$info', want h264,160,120,yuv420p,21"
+fi
+"$bin" render vid --camera side --width 96 --height 64 >render.txt 2>&1 || fail "render: $(cat render.txt)"
+[ -f vid/video.side.mp4 ] || fail "render wrote no video.side.mp4"
+"$bin" render vid --camera nosuch 2>err.txt; rc=$?
+[ $rc -eq 2 ] || fail "render with an unknown camera must exit 2, got $rc"
+grep -q "nosuch" err.txt || fail "unknown camera message: $(cat err.txt)"
+rm -rf vid/figures
+"$bin" plot vid >/dev/null || fail "plot"
+ls vid/figures/*.png >/dev/null 2>&1 || fail "plot wrote no figures"
+
 [ ! -e MUJOCO_LOG.TXT ] || fail "MuJoCo wrote MUJOCO_LOG.TXT"
 echo "cli smoke: ok"
