@@ -1,0 +1,90 @@
+// The simulated world: every object shape is a free body under gravity once the human lets go,
+// and the sensors the controller sees have the scenario's noise and rates.
+#include <cmath>
+
+#include "core/sim/world.h"
+#include "core/trace/trace_table.h"
+#include "tests/workbench/test_util.h"
+
+namespace inhand {
+namespace {
+
+class ShapeTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShapeTest, IsAFreeBodyThatFallsOnceReleased) {
+  // far from the fingers, so only gravity acts on it
+  auto s = testing::LoadWith(testing::Data("free_object.yaml"),
+                             {"object.shape=" + GetParam(), "object.human.holds=false"});
+  sim::World world(s);
+  const double z0 = world.Truth().object.translation().z();
+  world.Step(100);  // 0.1 s
+  const double fall = z0 - world.Truth().object.translation().z();
+  EXPECT_NEAR(fall, 0.5 * 9.81 * 0.1 * 0.1, 2e-3) << GetParam();
+  EXPECT_EQ(world.Truth().pads[0].contacts, 0);
+}
+
+TEST_P(ShapeTest, StaysPutWhileTheHumanHoldsIt) {
+  auto s = testing::LoadWith(testing::Data("free_object.yaml"), {"object.shape=" + GetParam()});
+  sim::World world(s);
+  const Vec3 p0 = world.Truth().object.translation();
+  world.Step(300);
+  EXPECT_LT((world.Truth().object.translation() - p0).norm(), 1e-3);
+  world.ReleaseObject();
+  world.Step(100);
+  EXPECT_GT((world.Truth().object.translation() - p0).norm(), 0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, ShapeTest,
+                         ::testing::Values("sphere", "cylinder", "ellipsoid", "capsule", "box"));
+
+TEST(Sensing, VisionHasTheScenarioSigmaAndRateAndIsHeldBetweenImages) {
+  auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
+                             {"noise.vision.position_sigma=0.005", "noise.vision.rate=50"});
+  sim::World world(s);  // held by the human: the true pose does not move
+  const Vec3 truth = world.Truth().object.translation();
+  Vec3 sum = Vec3::Zero(), sq = Vec3::Zero();
+  int images = 0;
+  double last_stamp = -1;
+  for (int tick = 0; tick < 5000; ++tick) {  // 10 s at 500 Hz
+    const SensorFrame f = world.Sense(world.Truth());
+    ASSERT_TRUE(f.object.valid);
+    if (f.object.stamp != last_stamp) {
+      const Vec3 e = f.object.pose.translation() - truth;
+      sum += e;
+      sq += e.cwiseProduct(e);
+      ++images;
+      last_stamp = f.object.stamp;
+    }
+    world.Step(2);
+  }
+  EXPECT_NEAR(images, 500, 2);  // 50 Hz for 10 s
+  const Vec3 sigma = (sq / images - (sum / images).cwiseProduct(sum / images)).cwiseSqrt();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(sigma[k], 0.005, 0.0006) << "axis " << k;
+}
+
+TEST(Sensing, NoiseFreeTactileMatchesGroundTruthAndReportsNoDirection) {
+  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
+                                   {"duration=2"});
+  const std::string dir = testing::FreshDir("run");
+  ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
+  size_t touching = 0;
+  for (Finger f : kAllFingers) {
+    const std::string p = std::string("finger/") + Letter(f) + "/";
+    for (size_t i = 0; i < t.rows(); ++i) {
+      const double sensed = t.Column(p + "force")[i], truth = t.Column(p + "force_true")[i];
+      if (t.Column(p + "contact")[i] > 0.5) {
+        ++touching;
+        EXPECT_DOUBLE_EQ(sensed, truth);
+        EXPECT_DOUBLE_EQ(t.Column(p + "point/x")[i], t.Column(p + "point_true/x")[i]);
+      } else {
+        EXPECT_EQ(sensed, 0.0);
+        EXPECT_LE(truth, s.hand.tactile_threshold);
+      }
+    }
+  }
+  EXPECT_GT(touching, 1000u);
+}
+
+}  // namespace
+}  // namespace inhand
