@@ -88,8 +88,8 @@ int CmdValidate(const RunArgs& a) {
     const scenario::Scenario s = Load(a);
     MakeController(s);
     sim::World world(s);  // the scene must compile too
-    std::printf("%s: ok (%s, %.2f s, seed %llu)\n", a.scenario.c_str(), s.name.c_str(),
-                s.duration, static_cast<unsigned long long>(s.seed));
+    std::printf("%s: ok (%s, %.2f s, seed %llu)\n", a.scenario.c_str(), s.name.c_str(), s.duration,
+                static_cast<unsigned long long>(s.seed));
     return 0;
   } catch (const std::exception& e) {
     return BadInput(e.what());

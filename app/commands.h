@@ -7,7 +7,6 @@
 
 namespace inhand::app {
 
-
 struct RunArgs {
   std::string scenario;
   std::string out;

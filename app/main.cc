@@ -1,11 +1,10 @@
 // inhand: the workbench's command line. Subcommands: run, validate, export-scene, diff, plot,
 // render. Exit codes: 0 success, 1 a failed run or a trace mismatch, 2 bad input.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "app/commands.h"
 
@@ -18,8 +17,7 @@ int main(int argc, char** argv) {
   inhand::app::RunArgs run_args;
   run->add_option("scenario", run_args.scenario, "scenario YAML file")->required();
   run->add_option("--out,-o", run_args.out, "output folder (default runs/<scenario name>)");
-  run->add_option("--set", run_args.sets, "override a scenario value: key.path=value")
-      ->take_all();
+  run->add_option("--set", run_args.sets, "override a scenario value: key.path=value")->take_all();
   run->add_flag("--quiet,-q", run_args.quiet, "no progress bar, no summary");
   run->add_flag("--no-video", run_args.no_video, "skip the video even if the scenario asks");
 

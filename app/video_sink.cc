@@ -35,8 +35,8 @@ void ColorPads(const mjModel* m, const std::array<FingerRole, kNumFingers>& role
 class LiveVideo final : public FrameSink {
  public:
   LiveVideo(const sim::World& world, const scenario::Scenario& s, const std::string& out_dir)
-      : renderer_(world.model(), {s.outputs.width, s.outputs.height, s.outputs.camera,
-                                  s.outputs.fps}),
+      : renderer_(world.model(),
+                  {s.outputs.width, s.outputs.height, s.outputs.camera, s.outputs.fps}),
         writer_((fs::path(out_dir) / "video.mp4").string(), s.outputs.width, s.outputs.height,
                 s.outputs.fps, Options(s, out_dir)),
         overlays_(s.outputs.overlays) {}
@@ -53,10 +53,10 @@ class LiveVideo final : public FrameSink {
         if (c.geom1 != obj && c.geom2 != obj) continue;
         mjtNum local[6], world[3];
         mj_contactForce(m, d, i, local);
-        mju_rotVecMatT(world, local, c.frame);  // contact frame -> world
+        mju_rotVecMatT(world, local, c.frame);            // contact frame -> world
         const double sign = c.geom2 == obj ? 1.0 : -1.0;  // force of geom1 on geom2
-        o.contacts.push_back({Vec3(c.pos[0], c.pos[1], c.pos[2]),
-                              sign * Vec3(world[0], world[1], world[2])});
+        o.contacts.push_back(
+            {Vec3(c.pos[0], c.pos[1], c.pos[2]), sign * Vec3(world[0], world[1], world[2])});
       }
       std::array<FingerRole, kNumFingers> roles;
       for (int i = 0; i < kNumFingers; ++i) roles[i] = f.command.finger[i].role;
@@ -111,8 +111,8 @@ int RenderRun(const RenderArgs& a) {
   sim::World world(s);
 
   GlContext gl;
-  SceneRenderer renderer(world.model(), {s.outputs.width, s.outputs.height, s.outputs.camera,
-                                         s.outputs.fps});
+  SceneRenderer renderer(world.model(),
+                         {s.outputs.width, s.outputs.height, s.outputs.camera, s.outputs.fps});
   const std::string out =
       a.out.empty() ? (run / ("video." + s.outputs.camera + ".mp4")).string() : a.out;
   VideoOptions vo;

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/model/hand_model.h"
@@ -165,6 +164,7 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
   manifest["eigen_version"] = std::to_string(EIGEN_WORLD_VERSION) + "." +
                               std::to_string(EIGEN_MAJOR_VERSION) + "." +
                               std::to_string(EIGEN_MINOR_VERSION);
+  manifest["compiler"] = __VERSION__;
   manifest["status"] = "running";
   std::unique_ptr<TraceWriter> trace;
   std::unique_ptr<FrameSink> video;
@@ -252,8 +252,7 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
       }
       if (video && truth.t + 1e-9 >= next_frame) {
         char hud[160];
-        std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", truth.t,
-                      controller->Describe().c_str());
+        std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", truth.t, controller->Describe().c_str());
         video->OnFrame(FrameContext{world, truth, frame, cmd, hud});
         next_frame += 1.0 / s.outputs.fps;
       }

@@ -2,11 +2,10 @@
 // (SensorFrame) and says (ControlCommand). Nothing here knows about MuJoCo, GL or the object.
 #pragma once
 
-#include <array>
-#include <string_view>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <string_view>
 
 namespace inhand {
 
@@ -51,7 +50,7 @@ struct PoseEstimate {
 
 // everything the controller may know about the world at one control tick
 struct SensorFrame {
-  double t = 0.0;                      // [s]
+  double t = 0.0;                       // [s]
   JointVector q = JointVector::Zero();  // measured joint angles [rad]
   std::array<TactileReading, kNumFingers> tactile{};
   PoseEstimate object;
@@ -60,16 +59,16 @@ struct SensorFrame {
 // per-finger status the controller reports for the trace and the overlays
 struct FingerStatus {
   FingerRole role = FingerRole::kFree;
-  int primitive = 0;          // controller-defined primitive code (see task layer)
-  double force_desired = 0.0; // [N]; 0 where the finger is not force controlled
+  int primitive = 0;           // controller-defined primitive code (see task layer)
+  double force_desired = 0.0;  // [N]; 0 where the finger is not force controlled
 };
 
 // what the controller asks of the hand at one control tick, plus what it believes (trace only)
 struct ControlCommand {
   JointVector q_desired = JointVector::Zero();  // joint servo targets [rad]
   std::array<FingerStatus, kNumFingers> finger{};
-  int task_state = 0;   // statechart / regrasp FSM state code (1..5 = S1..S5 while regrasping)
-  int task_phase = 0;   // controller-defined phase code (approach, grasp, hold, manipulate, ...)
+  int task_state = 0;  // statechart / regrasp FSM state code (1..5 = S1..S5 while regrasping)
+  int task_phase = 0;  // controller-defined phase code (approach, grasp, hold, manipulate, ...)
   // the grasp is stable: the human holding the object may let go (paper Fig. 5)
   bool release_object = false;
   // desired object motion relative to the pose at the start of the current manipulation,

@@ -258,8 +258,8 @@ std::vector<double> Reader::Doubles(const std::string& key, const std::vector<do
     for (size_t i = 0; i < n.size(); ++i) {
       double x = 0;
       if (!ParseDouble(n[i], &x))
-        FailAt(key, "element " + std::to_string(i) + " must be a number, got '" +
-                        YAML::Dump(n[i]) + "'");
+        FailAt(key, "element " + std::to_string(i) + " must be a number, got '" + YAML::Dump(n[i]) +
+                        "'");
       if (!r.Contains(x))
         FailAt(key, "element " + std::to_string(i) + " must be " + r.Describe() + ", got " +
                         FormatNumber(x));

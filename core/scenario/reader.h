@@ -3,6 +3,8 @@
 // and a mapping read through a Reader rejects keys nobody asked for (Finish()).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <memory>
 #include <optional>
@@ -10,8 +12,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/common/types.h"
 

@@ -73,7 +73,8 @@ YAML::Node LoadWithIncludes(const std::string& path, int depth, int line, const 
     } else if (inc.IsSequence()) {
       for (const auto& i : inc) items.push_back(i);
     } else {
-      throw ScenarioError(path, inc.Mark().line + 1, "include", "must be a file or a list of files");
+      throw ScenarioError(path, inc.Mark().line + 1, "include",
+                          "must be a file or a list of files");
     }
     for (const auto& i : items) {
       if (!i.IsScalar())
@@ -116,7 +117,8 @@ void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sourc
   YAML::Node cur = root;
   for (size_t i = 0; i < parts.size(); ++i) {
     const auto [key, item] = SplitIndex(parts[i]);
-    if (item == -2) throw ScenarioError(where, index, o.key, "bad list index in '" + parts[i] + "'");
+    if (item == -2)
+      throw ScenarioError(where, index, o.key, "bad list index in '" + parts[i] + "'");
     const bool last = i + 1 == parts.size();
     if (item < 0) {
       if (last) {
@@ -139,7 +141,8 @@ void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sourc
       break;
     }
     YAML::Node next = list[item];
-    if (!next.IsMap()) throw ScenarioError(where, index, o.key, "'" + parts[i] + "' is not a mapping");
+    if (!next.IsMap())
+      throw ScenarioError(where, index, o.key, "'" + parts[i] + "' is not a mapping");
     cur.reset(next);
   }
   sources->by_path[o.key] = where;
@@ -228,7 +231,8 @@ void ReadObject(const Reader& r, ObjectSpec* o) {
 
 void ReadNoise(const Reader& r, NoiseSpec* n) {
   const Reader v = r.MapOr("vision");
-  n->vision_position_sigma = v.Double("position_sigma", n->vision_position_sigma, Range::Closed(0, 0.1));
+  n->vision_position_sigma =
+      v.Double("position_sigma", n->vision_position_sigma, Range::Closed(0, 0.1));
   n->vision_orientation_sigma =
       v.Double("orientation_sigma", n->vision_orientation_sigma, Range::Closed(0, 1));
   n->vision_rate = v.Double("rate", n->vision_rate, Range::OpenClosed(0, 10000));

@@ -16,9 +16,9 @@
 namespace inhand::scenario {
 
 struct PhysicsSpec {
-  double timestep = 0.001;           // [s]
+  double timestep = 0.001;  // [s]
   std::string integrator = "implicit";
-  std::string cone = "pyramidal";   // the paper's four-sided friction pyramids
+  std::string cone = "pyramidal";  // the paper's four-sided friction pyramids
   double impratio = 1.0;
   int iterations = 50;
   int noslip_iterations = 0;
@@ -26,29 +26,29 @@ struct PhysicsSpec {
 };
 
 struct HandSpec {
-  std::string urdf;                       // absolute, checked to exist
+  std::string urdf;  // absolute, checked to exist
   JointVector q_initial = JointVector::Zero();
-  double kp = 2.0;                        // position servo gain [N m / rad]
-  double damping = 0.05;                  // joint damping [N m s / rad]
-  double armature = 0.0005;               // [kg m^2]
-  double friction = 1.0;                  // fingertip sliding friction coefficient
+  double kp = 2.0;           // position servo gain [N m / rad]
+  double damping = 0.05;     // joint damping [N m s / rad]
+  double armature = 0.0005;  // [kg m^2]
+  double friction = 1.0;     // fingertip sliding friction coefficient
   // contact model at the fingertip pads: 3 point contact with friction, 4 adds torsional
   // friction (a soft pad), 6 adds rolling friction
   int pad_condim = 4;
-  double tactile_threshold = 0.02;        // smallest force a pad reports as contact [N]
+  double tactile_threshold = 0.02;  // smallest force a pad reports as contact [N]
 };
 
 // the "human" that holds the object until the hand has it (paper Fig. 5)
 struct HumanSpec {
   bool holds = true;
-  double release_time = -1.0;        // release at this time [s] (< 0: not by time)
-  bool release_on_request = true;    // release when the controller reports a stable grasp
-  double release_delay = 0.2;        // wait after the request before letting go [s]
+  double release_time = -1.0;      // release at this time [s] (< 0: not by time)
+  bool release_on_request = true;  // release when the controller reports a stable grasp
+  double release_delay = 0.2;      // wait after the request before letting go [s]
 };
 
 struct DisturbanceSpec {
-  double time = 0.0;      // [s]
-  double duration = 0.01; // [s]
+  double time = 0.0;           // [s]
+  double duration = 0.01;      // [s]
   Vec3 force = Vec3::Zero();   // on the object's centre, world frame [N]
   Vec3 torque = Vec3::Zero();  // [N m]
 };
@@ -58,21 +58,21 @@ struct ObjectSpec {
   // MuJoCo size triple: sphere (r), cylinder/capsule (r, half length), ellipsoid (semi-axes),
   // box (half extents)
   Vec3 size{0.025, 0, 0};
-  double mass = 0.05;           // [kg]
+  double mass = 0.05;                 // [kg]
   Vec3 friction{1.0, 0.005, 0.0001};  // sliding, torsional, rolling
-  Vec3 position{0.085, 0.0, 0.055};     // initial, palm frame [m]
+  Vec3 position{0.085, 0.0, 0.055};   // initial, palm frame [m]
   Vec3 rpy = Vec3::Zero();            // initial orientation, roll-pitch-yaw [rad]
   HumanSpec human;
   std::vector<DisturbanceSpec> disturbances;
 };
 
 struct NoiseSpec {
-  double vision_position_sigma = 0.0;   // [m]
+  double vision_position_sigma = 0.0;     // [m]
   double vision_orientation_sigma = 0.0;  // [rad], about a random axis
-  double vision_rate = 30.0;            // [Hz]
-  double tactile_point_sigma = 0.0;     // [m]
-  double tactile_force_sigma = 0.0;     // [N]
-  double joint_sigma = 0.0;             // [rad]
+  double vision_rate = 30.0;              // [Hz]
+  double tactile_point_sigma = 0.0;       // [m]
+  double tactile_force_sigma = 0.0;       // [N]
+  double joint_sigma = 0.0;               // [rad]
 };
 
 struct CameraSpec {
@@ -94,11 +94,11 @@ struct OutputSpec {
 };
 
 struct Scenario {
-  std::string file;          // the scenario file as given
+  std::string file;  // the scenario file as given
   std::string name;
   std::string description;
   uint64_t seed = 1;
-  double duration = 5.0;     // [s]
+  double duration = 5.0;        // [s]
   double control_rate = 500.0;  // [Hz]
   PhysicsSpec physics;
   HandSpec hand;

@@ -1,11 +1,11 @@
 #include "core/sim/scene_builder.h"
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
-
-#include <urdf_parser/urdf_parser.h>
 
 namespace inhand::sim {
 namespace {
@@ -63,7 +63,9 @@ void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::HandSpec& hand) {
                                  "' uses a mesh; only sphere, cylinder and box are supported");
     }
     l << " class=\"" << (pad ? "pad" : "hand") << "\"";
-    if (pad) l << " condim=\"" << hand.pad_condim << "\" friction=\"" << hand.friction << " 0.005 0.0001\"";
+    if (pad)
+      l << " condim=\"" << hand.pad_condim << "\" friction=\"" << hand.friction
+        << " 0.005 0.0001\"";
     l << "/>\n";
   }
 }
@@ -123,8 +125,8 @@ std::string XyAxes(const Vec3& pos, const Vec3& lookat) {
   right.normalize();
   const Vec3 up = right.cross(fwd);
   std::ostringstream os;
-  os << std::setprecision(17) << right.x() << " " << right.y() << " " << right.z() << " "
-     << up.x() << " " << up.y() << " " << up.z();
+  os << std::setprecision(17) << right.x() << " " << right.y() << " " << right.z() << " " << up.x()
+     << " " << up.y() << " " << up.z();
   return os.str();
 }
 
@@ -175,13 +177,15 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   x.Line() << "<compiler angle=\"radian\" autolimits=\"true\" boundmass=\"1e-6\" "
               "boundinertia=\"1e-10\"/>\n";
   x.Line() << "<option timestep=\"" << p.timestep << "\" integrator=\""
-           << (p.integrator == "euler" ? "Euler" : p.integrator == "rk4" ? "RK4" : "implicit")
+           << (p.integrator == "euler" ? "Euler"
+               : p.integrator == "rk4" ? "RK4"
+                                       : "implicit")
            << "\" cone=\"" << p.cone << "\" impratio=\"" << p.impratio << "\" iterations=\""
-           << p.iterations << "\" noslip_iterations=\"" << p.noslip_iterations
-           << "\" gravity=\"" << V(p.gravity) << "\"/>\n";
+           << p.iterations << "\" noslip_iterations=\"" << p.noslip_iterations << "\" gravity=\""
+           << V(p.gravity) << "\"/>\n";
   x.Line() << "<size njmax=\"2000\" nconmax=\"400\"/>\n";
-  x.Line() << "<visual><global offwidth=\"" << std::max(s.outputs.width, 640)
-           << "\" offheight=\"" << std::max(s.outputs.height, 480)
+  x.Line() << "<visual><global offwidth=\"" << std::max(s.outputs.width, 640) << "\" offheight=\""
+           << std::max(s.outputs.height, 480)
            << "\"/><quality shadowsize=\"2048\"/><map znear=\"0.01\"/></visual>\n";
   x.Line() << "<default>\n";
   ++x.depth;
@@ -223,8 +227,8 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   for (Finger f : kAllFingers) {
     for (int j = 0; j < kJointsPerFinger; ++j) {
       const auto joint = urdf->getJoint(SceneNames::Joint(f, j));
-      x.Line() << "  <position name=\"" << joint->name << "\" joint=\"" << joint->name
-               << "\" kp=\"" << s.hand.kp << "\" ctrlrange=\"" << joint->limits->lower << " "
+      x.Line() << "  <position name=\"" << joint->name << "\" joint=\"" << joint->name << "\" kp=\""
+               << s.hand.kp << "\" ctrlrange=\"" << joint->limits->lower << " "
                << joint->limits->upper << "\" forcerange=\"" << -joint->limits->effort << " "
                << joint->limits->effort << "\"/>\n";
     }

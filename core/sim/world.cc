@@ -117,10 +117,11 @@ void World::Step(int n) {
 
 void World::CheckHealth() const {
   const mjData* d = data_.get();
-  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_CONTACTFULL,
-                mjWARN_CNSTRFULL}) {
+  for (int w :
+       {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
     if (d->warning[w].number > 0) {
-      throw SimError("simulation diverged at t=" + std::to_string(d->time) + " s: MuJoCo warning: " +
+      throw SimError("simulation diverged at t=" + std::to_string(d->time) +
+                     " s: MuJoCo warning: " +
                      (g_last_warning.empty() ? std::string("(no message)") : g_last_warning) +
                      " (try a smaller physics.timestep or softer contacts)");
     }
@@ -164,8 +165,8 @@ GroundTruth World::Truth() const {
   GroundTruth g;
   g.t = d->time;
   g.object = PoseFrom(d->qpos + object_qpos_, d->qpos + object_qpos_ + 3);
-  g.linear_velocity = Vec3(d->qvel[object_qvel_], d->qvel[object_qvel_ + 1],
-                           d->qvel[object_qvel_ + 2]);
+  g.linear_velocity =
+      Vec3(d->qvel[object_qvel_], d->qvel[object_qvel_ + 1], d->qvel[object_qvel_ + 2]);
   const Vec3 w_local(d->qvel[object_qvel_ + 3], d->qvel[object_qvel_ + 4],
                      d->qvel[object_qvel_ + 5]);
   g.angular_velocity = g.object.linear() * w_local;
@@ -223,8 +224,8 @@ SensorFrame World::Sense(const GroundTruth& g) {
         n.vision_position_sigma * Vec3(normal_(rng_), normal_(rng_), normal_(rng_));
     const Vec3 rv = n.vision_orientation_sigma * Vec3(normal_(rng_), normal_(rng_), normal_(rng_));
     if (rv.norm() > 0)
-      vision_.pose.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix() *
-                              g.object.linear();
+      vision_.pose.linear() =
+          Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix() * g.object.linear();
     next_vision_ += 1.0 / n.vision_rate;
     if (next_vision_ <= g.t) next_vision_ = g.t + 1.0 / n.vision_rate;
   }

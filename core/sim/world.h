@@ -4,12 +4,12 @@
 // trace and the metrics see).
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include <mujoco/mujoco.h>
 
 #include "core/scenario/scenario.h"
 
@@ -38,9 +38,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 ModelPtr CompileXml(const std::string& xml, const std::string& name = "scene.xml");
 
 struct PadTruth {
-  int contacts = 0;             // pad-object contacts
-  double force = 0.0;           // sum of their normal forces [N]
-  Vec3 point = Vec3::Zero();    // force-weighted contact point, palm frame [m]
+  int contacts = 0;           // pad-object contacts
+  double force = 0.0;         // sum of their normal forces [N]
+  Vec3 point = Vec3::Zero();  // force-weighted contact point, palm frame [m]
 };
 
 struct GroundTruth {

@@ -87,8 +87,8 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
     rot_final_ = e;
     peak_des_rot_ = std::max(peak_des_rot_, des.norm());
     peak_true_rot_ = std::max(peak_true_rot_, act.norm());
-    const Vec3 dtr = des_trans_ >= 0 ? Vec3(r[des_trans_], r[des_trans_ + 1], r[des_trans_ + 2])
-                                     : Vec3::Zero();
+    const Vec3 dtr =
+        des_trans_ >= 0 ? Vec3(r[des_trans_], r[des_trans_ + 1], r[des_trans_ + 2]) : Vec3::Zero();
     const double pe = (pos - (motion_start_pos_ + dtr)).norm();
     pos_sq_ += pe * pe;
     pos_max_ = std::max(pos_max_, pe);

@@ -13,8 +13,8 @@
 namespace inhand {
 
 struct MetricsOptions {
-  double drop_distance = 0.05;   // object this far from where it was released: dropped [m]
-  double drop_time = 0.25;       // fewer than two pads touching for this long: dropped [s]
+  double drop_distance = 0.05;  // object this far from where it was released: dropped [m]
+  double drop_time = 0.25;      // fewer than two pads touching for this long: dropped [s]
 };
 
 class MetricsAccumulator {

@@ -97,8 +97,8 @@ DiffReport DiffTraces(const TraceTable& actual, const TraceTable& golden,
     }
     if (bad) {
       r.equal = false;
-      r.notes.push_back("column '" + name + "': " + std::to_string(bad) + " rows out of tolerance " +
-                        Num(tol) + ", max |diff| " + Num(worst));
+      r.notes.push_back("column '" + name + "': " + std::to_string(bad) +
+                        " rows out of tolerance " + Num(tol) + ", max |diff| " + Num(worst));
     }
   }
   if (r.equal) {

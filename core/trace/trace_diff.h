@@ -21,7 +21,7 @@ std::vector<Tolerance> ParseTolerances(const std::string& text);
 struct DiffReport {
   bool equal = true;
   // the first divergence, by row (time), then by column order
-  std::string summary;           // one readable line
+  std::string summary;             // one readable line
   std::vector<std::string> notes;  // missing columns, length mismatch, per-column max errors
   size_t columns_compared = 0;
   size_t rows_compared = 0;

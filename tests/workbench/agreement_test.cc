@@ -23,8 +23,7 @@ TEST(UrdfMujocoAgreement, FingertipsAgreeFor100RandomConfigurations) {
       q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
     world.SetState(q, world.Truth().object);
     for (Finger f : kAllFingers) {
-      const int body =
-          mj_name2id(world.model(), mjOBJ_BODY, sim::SceneNames::TipBody(f).c_str());
+      const int body = mj_name2id(world.model(), mjOBJ_BODY, sim::SceneNames::TipBody(f).c_str());
       ASSERT_GE(body, 0);
       const mjtNum* x = world.data()->xpos + 3 * body;
       const Vec3 mj(x[0], x[1], x[2]);

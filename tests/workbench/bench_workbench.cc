@@ -7,12 +7,11 @@
 // Counters: wall time per physics step of each, their ratio (target <= 1.5) and the real-time
 // factor. BM_WorkbenchMemory reports peak RSS after a short and a long run (the trace is
 // streamed, so it must not grow with the run's length).
+#include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
-
-#include <benchmark/benchmark.h>
 
 #include "app/workbench.h"
 #include "core/sim/scene_builder.h"

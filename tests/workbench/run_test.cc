@@ -1,8 +1,8 @@
 // Whole runs: the hold scenarios' acceptance from ground truth, determinism, the snapshot of
 // the hold trace, and what a failed run leaves behind.
-#include <filesystem>
-
 #include <gmock/gmock.h>
+
+#include <filesystem>
 
 #include "core/trace/metrics.h"
 #include "core/trace/trace_diff.h"
@@ -46,16 +46,17 @@ TEST(Determinism, SameScenarioAndSeedGiveAnIdenticalTrace) {
   ASSERT_TRUE(testing::RunQuiet(s, b).ok);
   EXPECT_EQ(testing::ReadFile(a + "/trace.csv"), testing::ReadFile(b + "/trace.csv"));
   // and a different seed gives a different one
-  const auto s2 = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                                    {"duration=2.5", "noise.vision.position_sigma=0.005", "seed=2"});
+  const auto s2 =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
+                        {"duration=2.5", "noise.vision.position_sigma=0.005", "seed=2"});
   const std::string c = testing::FreshDir("c");
   ASSERT_TRUE(testing::RunQuiet(s2, c).ok);
   EXPECT_NE(testing::ReadFile(a + "/trace.csv"), testing::ReadFile(c + "/trace.csv"));
 }
 
 TEST(Metrics, FromTheTraceFileEqualTheOnesComputedDuringTheRun) {
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                                   {"duration=3"});
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"duration=3"});
   const std::string dir = testing::FreshDir("m");
   const auto r = testing::RunQuiet(s, dir);
   ASSERT_TRUE(r.ok);
@@ -89,8 +90,8 @@ TEST(Snapshot, HoldSphereTraceMatchesTheGolden) {
       "obj/*=5e-4,finger/*=0.05,joint/*=5e-3,obj/true/quat/*=5e-3,obj/true/rel_rot/*=5e-3,"
       "obj/true/cum_rot/*=5e-3,obj/true/vel/*=5e-3,obj/true/angvel/*=0.05,"
       "finger/T/point/*=5e-4,finger/F/point/*=5e-4,finger/M/point/*=5e-4,finger/R/point/*=5e-4");
-  const auto r = DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden),
-                            tol, 1e-9);
+  const auto r =
+      DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden), tol, 1e-9);
   EXPECT_TRUE(r.equal) << r.summary << "\n  " << (r.notes.empty() ? "" : r.notes.front());
 }
 
@@ -111,12 +112,12 @@ TEST(FailedRun, DivergenceStopsWithAMessageKeepsThePartialTraceAndNothingLooksCo
 }
 
 TEST(RunFolder, HoldsEverythingAndTheManifestSaysComplete) {
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                                   {"duration=1"});
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"duration=1"});
   const std::string dir = testing::FreshDir("folder");
   ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
-  for (const char* f : {"scenario.resolved.yaml", "scene.xml", "trace.csv", "metrics.json",
-                        "manifest.json"})
+  for (const char* f :
+       {"scenario.resolved.yaml", "scene.xml", "trace.csv", "metrics.json", "manifest.json"})
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   const std::string manifest = testing::ReadFile(dir + "/manifest.json");
   EXPECT_THAT(manifest, HasSubstr("\"status\": \"complete\""));

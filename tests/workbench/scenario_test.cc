@@ -1,15 +1,16 @@
 // Scenario files: includes, overrides, the resolved scenario, and one test per class of bad
 // input, each checking that the message says where (file:line) and what (key path, reason).
+#include "core/scenario/scenario.h"
+
 #include <gmock/gmock.h>
 
-#include "core/scenario/scenario.h"
 #include "tests/workbench/test_util.h"
 
 namespace inhand {
 namespace {
 
-using ::testing::HasSubstr;
 using scenario::ScenarioError;
+using ::testing::HasSubstr;
 
 std::string ErrorOf(const std::string& file, const std::vector<std::string>& sets = {}) {
   try {
@@ -102,8 +103,8 @@ TEST(ScenarioOverrides, SetChangesValuesAndTheResolvedScenarioHasThem) {
 }
 
 TEST(ScenarioOverrides, ResolvedScenarioLoadsBackToTheSameValues) {
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                                   {"object.mass=0.09"});
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"object.mass=0.09"});
   app::MakeController(s);
   const std::string dir = testing::FreshDir("resolved");
   const std::string path = dir + "/scenario.resolved.yaml";

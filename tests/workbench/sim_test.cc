@@ -63,8 +63,8 @@ TEST(Sensing, VisionHasTheScenarioSigmaAndRateAndIsHeldBetweenImages) {
 }
 
 TEST(Sensing, NoiseFreeTactileMatchesGroundTruthAndReportsNoDirection) {
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                                   {"duration=2"});
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"duration=2"});
   const std::string dir = testing::FreshDir("run");
   ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");

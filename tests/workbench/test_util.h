@@ -1,13 +1,13 @@
 // Helpers for the workbench tests: MuJoCo guards, temporary run folders, short scenario runs.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "app/workbench.h"
 #include "core/scenario/scenario.h"
@@ -17,7 +17,9 @@ namespace inhand::testing {
 inline std::string Source(const std::string& rel) {
   return std::string(INHAND_SOURCE_DIR) + "/" + rel;
 }
-inline std::string Data(const std::string& rel) { return std::string(INHAND_TEST_DATA) + "/" + rel; }
+inline std::string Data(const std::string& rel) {
+  return std::string(INHAND_TEST_DATA) + "/" + rel;
+}
 
 // a fresh folder under the test's working directory, removed first if it exists
 inline std::string FreshDir(const std::string& name) {

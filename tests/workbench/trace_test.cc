@@ -1,7 +1,7 @@
 // Trace writing (streamed, finalised by rename), reading back, and the snapshot diff.
-#include <filesystem>
-
 #include <gmock/gmock.h>
+
+#include <filesystem>
 
 #include "core/trace/trace_diff.h"
 #include "core/trace/trace_table.h"
@@ -31,7 +31,8 @@ TEST(TraceWriter, IsPartialUntilFinalisedAndRoundTripsExactly) {
   EXPECT_FALSE(fs::exists(dir + "/trace.partial.csv"));
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
   ASSERT_EQ(t.rows(), 1000u);
-  EXPECT_EQ(t.names(), (std::vector<std::string>{"time", "obj/a", "obj/v/x", "obj/v/y", "obj/v/z"}));
+  EXPECT_EQ(t.names(),
+            (std::vector<std::string>{"time", "obj/a", "obj/v/x", "obj/v/y", "obj/v/z"}));
   for (int i = 0; i < 1000; ++i) EXPECT_EQ(t.Column("obj/a")[i], 1.0 / (i + 1));  // exact
 }
 
@@ -73,12 +74,12 @@ TEST(TraceDiff, ReportsTheFirstDivergenceReadably) {
 }
 
 TEST(TraceDiff, TolerancesPerColumnAndPrefix) {
-  EXPECT_TRUE(DiffTraces(Synthetic(0.5, 0.01), Synthetic(1.0, 0), ParseTolerances("obj/x=0.02"))
-                  .equal);
-  EXPECT_TRUE(DiffTraces(Synthetic(0.5, 0.01), Synthetic(1.0, 0), ParseTolerances("obj/*=0.02"))
-                  .equal);
-  EXPECT_FALSE(DiffTraces(Synthetic(0.5, 0.01), Synthetic(1.0, 0), ParseTolerances("obj/x=0.001"))
-                   .equal);
+  EXPECT_TRUE(
+      DiffTraces(Synthetic(0.5, 0.01), Synthetic(1.0, 0), ParseTolerances("obj/x=0.02")).equal);
+  EXPECT_TRUE(
+      DiffTraces(Synthetic(0.5, 0.01), Synthetic(1.0, 0), ParseTolerances("obj/*=0.02")).equal);
+  EXPECT_FALSE(
+      DiffTraces(Synthetic(0.5, 0.01), Synthetic(1.0, 0), ParseTolerances("obj/x=0.001")).equal);
   EXPECT_THROW(ParseTolerances("obj/x=abc"), std::invalid_argument);
   EXPECT_THROW(ParseTolerances("obj/x"), std::invalid_argument);
 }
