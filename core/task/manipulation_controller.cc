@@ -26,9 +26,10 @@ void ManipulationController::Reset(const SensorFrame& first) {
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     const Vec3& p = config_.grasp.points[i];
-    const Vec3 out = (p - centroid).norm() > 1e-9 ? Vec3((p - centroid).normalized()) : Vec3::Zero();
-    primitive_[i] = std::make_unique<FingerPositionControl>(p + config_.grasp.standoff * out,
-                                                            false, config_.convergence);
+    const Vec3 out =
+        (p - centroid).norm() > 1e-9 ? Vec3((p - centroid).normalized()) : Vec3::Zero();
+    primitive_[i] = std::make_unique<FingerPositionControl>(p + config_.grasp.standoff * out, false,
+                                                            config_.convergence);
     pre_approach_[i] = true;
     replanning_[i] = false;
     lost_since_[i] = -1.0;
@@ -44,17 +45,9 @@ void ManipulationController::Reset(const SensorFrame& first) {
 }
 
 void ManipulationController::UpdatePose(const SensorFrame& frame) {
-  if (!frame.object.valid || frame.object.stamp == pose_stamp_) return;
-  const Pose& z = frame.object.pose;
-  if (!has_pose_ || config_.pose_filter_time <= 0) {
-    pose_ = z;
-  } else {
-    const double a =
-        1.0 - std::exp(-std::max(0.0, frame.object.stamp - pose_stamp_) / config_.pose_filter_time);
-    const Quat q = Quat(pose_.linear()).slerp(a, Quat(z.linear()));
-    pose_.translation() += a * (z.translation() - pose_.translation());
-    pose_.linear() = q.normalized().toRotationMatrix();
-  }
+  // vision fused with the grip contacts (PoseEstimator, owned by the local controller)
+  if (!local_.UpdateEstimate(frame)) return;
+  pose_ = local_.estimate();
   has_pose_ = true;
   pose_stamp_ = frame.object.stamp;
 }
@@ -89,8 +82,8 @@ void ManipulationController::StepGrasp(const SensorFrame& frame) {
       // from the pre-point straight at the set point, on through it until the touch
       const Vec3& p = config_.grasp.points[i];
       const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
-      primitive_[i] = std::make_unique<FingerCompositeControl>(
-          p, p - tip, config_.grasp.overshoot, -1.0, false, config_.convergence);
+      primitive_[i] = std::make_unique<FingerCompositeControl>(p, p - tip, config_.grasp.overshoot,
+                                                               -1.0, false, config_.convergence);
       pre_approach_[i] = false;
     }
     const auto* c = dynamic_cast<const FingerCompositeControl*>(primitive_[i].get());
@@ -190,8 +183,8 @@ void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
     const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
     if (i == a.explorer && a.kind == ActionKind::kExplore) {
       // touch with the small force where it is
-      primitive_[i] =
-          std::make_unique<FingerHybridControl>(tip, config_.explore_force, config_.convergence);
+      primitive_[i] = std::make_unique<FingerHybridControl>(
+          tip, config_.explore_force, config_.convergence, config_.explore_ramp);
     } else if (i == a.explorer && a.kind == ActionKind::kRotate) {
       // slide back to the comfortable contact while the others rotate
       primitive_[i] = std::make_unique<FingerHybridControl>(nominal_tip_[i], config_.explore_force,
@@ -217,6 +210,12 @@ void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
 
 void ManipulationController::StepRegrasp(const SensorFrame& frame) {
   const TaskSpec& s = config_.tasks[task_index_];
+  if (regrasp_.done()) {
+    // back in S1 (all grip) after the last grip action: hold there a moment before the next
+    // task, so the plan's final state is a state the hand was in, not just a label
+    if (frame.t - action_t_ >= s.final_hold) NextTask(frame);
+    return;
+  }
   const RegraspAction& a = regrasp_.action();
   RegraspEvents e;
   if (a.explorer >= 0) {
@@ -231,7 +230,7 @@ void ManipulationController::StepRegrasp(const SensorFrame& frame) {
   if (!regrasp_.Update(e)) return;
   if (a.kind == ActionKind::kRotate) FinishMotion();
   if (regrasp_.done()) {
-    NextTask(frame);
+    action_t_ = frame.t;
     return;
   }
   StartRegraspAction(frame);
@@ -258,7 +257,7 @@ void ManipulationController::StartPTask(const SensorFrame& frame, Finger f) {
       break;
     case kPrimitiveHybrid:
       primitive_[i] = std::make_unique<FingerHybridControl>(
-          goal, p.force < 0 ? config_.explore_force : p.force, c);
+          goal, p.force < 0 ? config_.explore_force : p.force, c, config_.explore_ramp);
       break;
     default:
       primitive_[i] = std::make_unique<FingerPositionControl>(tip, false, c);
@@ -320,7 +319,8 @@ void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
     if (!config_.auto_replan || frame.t - lost_since_[i] < config_.replan_delay) continue;
     // re-approach the last contact along the last force direction, then grip again
     Vec3 dir = last_.finger[i].direction;
-    if (dir.isZero()) dir = last_contact_tip_[i] - model_->TipPosition(f, HandModel::Slice(frame.q, f));
+    if (dir.isZero())
+      dir = last_contact_tip_[i] - model_->TipPosition(f, HandModel::Slice(frame.q, f));
     primitive_[i] = std::make_unique<FingerCompositeControl>(
         last_contact_tip_[i], dir, config_.grasp.overshoot, -1.0, false, config_.convergence);
     replanning_[i] = true;
@@ -408,8 +408,8 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     FingerStatus& st = cmd.finger[i];
     if (!primitive_[i]) continue;
     st.role = primitive_[i]->role();
-    st.primitive = assignment[i].law == FingerLaw::kPosition ? kPrimitivePosition
-                                                             : primitive_[i]->code();
+    st.primitive =
+        assignment[i].law == FingerLaw::kPosition ? kPrimitivePosition : primitive_[i]->code();
     if (assignment[i].law == FingerLaw::kPosition) st.role = FingerRole::kFree;
     st.force_desired = last_.finger[i].force_desired;
   }
@@ -437,8 +437,9 @@ std::string ManipulationController::Describe() const {
   if (phase_ == kPhaseTask || phase_ == kPhaseHold) {
     const TaskSpec& t = config_.tasks[task_index_];
     if (!t.name.empty()) s += ": " + t.name;
-    if (regrasp_active_) s += " [S" + std::to_string(regrasp_.state()) + ", " +
-                              std::string(regrasp_.action().name) + "]";
+    if (regrasp_active_)
+      s += " [S" + std::to_string(regrasp_.state()) + ", " + std::string(regrasp_.action().name) +
+           "]";
   }
   for (int i = 0; i < kNumFingers; ++i)
     if (replanning_[i]) s += std::string(" (") + kFingerLetter[i] + " re-approaching)";

@@ -35,11 +35,11 @@ namespace inhand {
 
 struct GraspConfig {
   std::array<Vec3, kNumFingers> points{};  // set fingertip-centre contact points, palm frame
-  double standoff = 0.02;        // pre-point distance outwards from the points' centroid [m]
-  double overshoot = 0.015;      // approach aims this far beyond the set point [m]
-  double stable_time = 0.3;      // forces within tolerance this long: stable grasp [s]
-  double release_wait = 0.4;     // after requesting release, before holding [s]
-  double timeout = 4.0;          // approach + grasp give up after this; holds where it is [s]
+  double standoff = 0.02;     // pre-point distance outwards from the points' centroid [m]
+  double overshoot = 0.015;   // approach aims this far beyond the set point [m]
+  double stable_time = 0.3;   // forces within tolerance this long: stable grasp [s]
+  double release_wait = 0.4;  // after requesting release, before holding [s]
+  double timeout = 4.0;       // approach + grasp give up after this; holds where it is [s]
   bool has_posture = false;
   JointVector posture = JointVector::Zero();  // IK null-space posture during the approach
 };
@@ -48,17 +48,18 @@ struct TaskSpec {
   enum class Kind { kHold, kManipulate, kRegrasp, kCTask };
   Kind kind = Kind::kHold;
   std::string name;
-  double duration = 1.0;                 // hold [s]
+  double duration = 1.0;  // hold [s]
   // manipulate
   std::vector<MotionWaypoint> motion;
   Interpolation interpolation = Interpolation::kMinimumJerk;
   std::set<Finger> fingers = {Finger::kThumb, Finger::kFore, Finger::kMiddle, Finger::kRing};
-  double settle = 0.5;                   // hold after the motion [s]
+  double settle = 0.5;  // hold after the motion [s]
   // regrasp
   RegraspConfig regrasp;
   Vec3 step_rotation = Vec3(0.17, 0, 0);  // object rotation per rotate action, palm axes [rad]
-  double step_duration = 1.0;            // [s]
-  double action_timeout = 3.0;           // a guard gives up waiting after this [s]
+  double step_duration = 1.0;             // [s]
+  double action_timeout = 3.0;            // a guard gives up waiting after this [s]
+  double final_hold = 0.5;                // in S1 after the last action, before the next task [s]
   // ctask
   CTask ctask;
 };
@@ -69,8 +70,9 @@ struct ManipulationConfig {
   GraspConfig grasp;
   double pose_filter_time = 0.03;  // vision low-pass time constant [s]
   double explore_force = 0.1;      // exploration finger's contact force [N]
+  double explore_ramp = 0.0;       // grip -> exploration force ramp (FingerHybridControl) [s]
   bool auto_replan = true;
-  double replan_delay = 0.06;      // contact lost this long: replan [s]
+  double replan_delay = 0.06;  // contact lost this long: replan [s]
   std::vector<TaskSpec> tasks;
 };
 
@@ -112,11 +114,10 @@ class ManipulationController final : public Controller {
   const HandModel* model_;  // local_'s copy
 
   int phase_ = kPhaseIdle;
-  double phase_t_ = 0.0, task_t_ = 0.0, action_t_ = 0.0, stable_since_ = -1.0,
-         settle_since_ = -1.0;
+  double phase_t_ = 0.0, task_t_ = 0.0, action_t_ = 0.0, stable_since_ = -1.0, settle_since_ = -1.0;
   size_t task_index_ = 0;
   std::array<std::unique_ptr<FingerPrimitive>, kNumFingers> primitive_;
-  std::array<bool, kNumFingers> pre_approach_{};   // still moving to the pre-point
+  std::array<bool, kNumFingers> pre_approach_{};  // still moving to the pre-point
   std::array<bool, kNumFingers> replanning_{};
   std::array<double, kNumFingers> lost_since_{};
   std::array<Vec3, kNumFingers> nominal_tip_{}, last_contact_tip_{};

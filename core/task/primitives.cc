@@ -28,8 +28,8 @@ void FingerPrimitive::Track(bool condition, double t) {
 
 bool FingerPrimitive::ForceSettled(const FingerView& v) const {
   if (!v.tactile.in_contact) return false;
-  const double band = std::max(convergence_.force_tolerance * v.force_desired,
-                               convergence_.force_tolerance_abs);
+  const double band =
+      std::max(convergence_.force_tolerance * v.force_desired, convergence_.force_tolerance_abs);
   return std::abs(v.tactile.force - v.force_desired) <= band;
 }
 
@@ -58,8 +58,8 @@ FingerCompositeControl::FingerCompositeControl(const Vec3& point, const Vec3& ap
 }
 
 std::string FingerCompositeControl::Describe() const {
-  std::string s = force_ < 0 ? "composite, planned force" : "composite, " +
-                                                                std::to_string(force_) + " N";
+  std::string s =
+      force_ < 0 ? "composite, planned force" : "composite, " + std::to_string(force_) + " N";
   if (has_point_ && !touched_) s += ", approaching " + Fmt(point_);
   return s;
 }
@@ -84,15 +84,38 @@ std::string FingerHybridControl::Describe() const {
   return "hybrid, " + std::to_string(force_) + " N, sliding to " + Fmt(goal_);
 }
 
+double FingerHybridControl::ForceAt(double t) const {
+  if (ramp_ <= 0 || start_t_ < 0) return force_;
+  const double s = std::clamp((t - start_t_) / ramp_, 0.0, 1.0);
+  const double w = s * s * (3.0 - 2.0 * s);
+  return start_force_ + w * (force_ - start_force_);
+}
+
 FingerAssignment FingerHybridControl::Assign(const FingerView& v) {
+  if (start_t_ < 0) {
+    start_t_ = v.t;
+    start_force_ = v.force_desired > force_ ? v.force_desired : force_;
+    if (start_force_ <= force_) ramp_ = 0.0;  // nothing to come down from
+    filtered_ = v.tactile.in_contact ? v.tactile.force : 0.0;
+  }
+  // settled on the low-passed force, once the ramp is done
+  const double f = v.tactile.in_contact ? v.tactile.force : 0.0;
+  const double tau = convergence_.explore_force_filter;
+  const double dt = last_t_ < 0 ? 0.0 : std::max(0.0, v.t - last_t_);
+  filtered_ += (tau > 0 ? std::min(1.0, dt / tau) : 1.0) * (f - filtered_);
+  last_t_ = v.t;
+  const double f_set = ForceAt(v.t);
+  const double band =
+      std::max(convergence_.force_tolerance * f_set, convergence_.force_tolerance_abs);
+  const bool settled = v.t - start_t_ >= ramp_ && std::abs(filtered_ - f_set) <= band;
   // at the goal in the tangent plane (the normal offset is the surface's business)
   Vec3 d = goal_ - v.tip;
   if (!v.direction.isZero()) d -= v.direction * v.direction.dot(d);
-  Track(ForceSettled(v) && d.norm() <= convergence_.position_tolerance, v.t);
+  Track(settled && d.norm() <= convergence_.position_tolerance, v.t);
   FingerAssignment a;
   a.law = FingerLaw::kHybrid;
   a.goal = goal_;
-  a.force = force_;
+  a.force = f_set;
   return a;
 }
 

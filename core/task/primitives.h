@@ -25,10 +25,10 @@ namespace inhand {
 // what a finger primitive may look at each tick
 struct FingerView {
   double t = 0.0;
-  Vec3 tip = Vec3::Zero();            // measured fingertip centre, palm frame
+  Vec3 tip = Vec3::Zero();  // measured fingertip centre, palm frame
   TactileReading tactile;
-  double force_desired = 0.0;         // what the local controller asked for last tick [N]
-  Vec3 direction = Vec3::Zero();      // its last force direction (unit or zero)
+  double force_desired = 0.0;     // what the local controller asked for last tick [N]
+  Vec3 direction = Vec3::Zero();  // its last force direction (unit or zero)
 };
 
 struct ConvergenceConfig {
@@ -36,6 +36,9 @@ struct ConvergenceConfig {
   double force_tolerance = 0.25;      // |f - f_des| / f_des [-]
   double force_tolerance_abs = 0.03;  // ... or this absolute band [N], whichever is larger
   double dwell = 0.1;                 // the condition must hold this long [s]
+  // an exploring finger judges "settled" on its sensed force low-passed with this time
+  // constant: at 0.1 N the pad is near the tactile threshold and single readings flicker [s]
+  double explore_force_filter = 0.03;
 };
 
 class Primitive {
@@ -103,17 +106,25 @@ class FingerCompositeControl final : public FingerPrimitive {
 
 class FingerHybridControl final : public FingerPrimitive {
  public:
-  FingerHybridControl(const Vec3& goal, double force, const ConvergenceConfig& c)
-      : FingerPrimitive(c), goal_(goal), force_(force) {}
+  // ramp > 0: the set force is reached from the force the finger was asked for last tick (a
+  // grip finger switching to exploration) along a smooth ramp of that length, so the force
+  // channel does not step back from the grip force and lose the contact [s]
+  FingerHybridControl(const Vec3& goal, double force, const ConvergenceConfig& c, double ramp = 0.0)
+      : FingerPrimitive(c), goal_(goal), force_(force), ramp_(ramp) {}
   int code() const override { return kPrimitiveHybrid; }
   std::string Describe() const override;
   FingerRole role() const override { return FingerRole::kExplore; }
   FingerAssignment Assign(const FingerView& v) override;
   void set_goal(const Vec3& g) { goal_ = g; }
+  // the force asked for at time t (the ramp's value while it runs)
+  double ForceAt(double t) const;
 
  private:
   Vec3 goal_;
   double force_;
+  double ramp_ = 0.0;
+  double start_t_ = -1.0, start_force_ = 0.0;
+  double filtered_ = 0.0, last_t_ = -1.0;
 };
 
 class ObjectCompositeManipulation final : public Primitive {
