@@ -174,6 +174,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
       r.Choice("force_direction", "centroid", {"centroid", "normal"}) == "normal";
   l.max_lost_time = r.Double("max_lost_time", l.max_lost_time, Range::Closed(0, 10));
   c.explore_force = r.Double("explore_force", c.explore_force, Range::Closed(0, 10));
+  c.explore_ramp = r.Double("explore_ramp", c.explore_ramp, Range::Closed(0, 10));
   c.pose_filter_time = r.Double("pose_filter_time", c.pose_filter_time, Range::Closed(0, 10));
   c.auto_replan = r.Bool("auto_replan", c.auto_replan);
   c.replan_delay = r.Double("replan_delay", c.replan_delay, Range::Closed(0, 10));
@@ -218,6 +219,8 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   v.force_tolerance = conv.Double("force_tolerance", v.force_tolerance, Range::OpenClosed(0, 10));
   v.force_tolerance_abs =
       conv.Double("force_tolerance_abs", v.force_tolerance_abs, Range::Closed(0, 10));
+  v.explore_force_filter =
+      conv.Double("explore_force_filter", v.explore_force_filter, Range::Closed(0, 10));
   v.dwell = conv.Double("dwell", v.dwell, Range::Closed(0, 10));
   conv.Finish();
 
