@@ -39,7 +39,11 @@ void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
 Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff,
                                     const Vec3& dp_fb, const Vec3& u, double f_des, double f,
                                     double dt) const {
-  s->x_ref += dp_ff + dp_fb;
+  // the position error's correction acts in the contact tangent plane only: along u the force
+  // channel is in charge, and an integrated normal correction would wind up against its PI
+  Vec3 fb = dp_fb;
+  if (config_.tangential_feedback && !u.isZero()) fb -= u * u.dot(fb);
+  s->x_ref += dp_ff + fb;
   BoundLead(s, tip);
   s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt);
   return s->x_cmd;

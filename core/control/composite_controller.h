@@ -20,12 +20,14 @@
 namespace inhand {
 
 struct CompositeConfig {
-  double force_p = 0.002;        // Kf [m/N]
-  double force_i = 0.04;         // Ki [m/(N s)]
+  double force_p = 0.002;          // Kf [m/N]
+  double force_i = 0.04;           // Ki [m/(N s)]
   double max_force_offset = 0.02;  // bound on |Kf e + Ki ∫e| (anti-windup) [m]
-  double max_lead = 0.008;       // bound on |x_ref - tip| [m]
-  double tangent_gain = 3.0;     // hybrid tangent-plane position gain [1/s]
-  double max_speed = 0.04;       // reference speed bound, position and hybrid laws [m/s]
+  double max_lead = 0.008;         // bound on |x_ref - tip| [m]
+  double tangent_gain = 3.0;       // hybrid tangent-plane position gain [1/s]
+  double max_speed = 0.04;         // reference speed bound, position and hybrid laws [m/s]
+  // composite law: the position feedback moves x_ref in the contact tangent plane only
+  bool tangential_feedback = true;
 };
 
 struct FingerLawState {

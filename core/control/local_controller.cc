@@ -11,12 +11,14 @@ LocalManipulationController::LocalManipulationController(const HandModel& model,
       position_planner_(config.position),
       force_planner_(config.force),
       composite_(config.composite),
-      ik_(model_, config.ik) {}
+      ik_(model_, config.ik),
+      estimator_(config.estimator) {}
 
 void LocalManipulationController::Reset(const SensorFrame& frame) {
   q_des_ = frame.q.cwiseMax(model_.Lower()).cwiseMin(model_.Upper());
   posture_ = q_des_;
   last_t_ = frame.t;
+  estimator_.Reset();
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
@@ -47,6 +49,16 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
       normal_[i].normalize();
     }
   }
+}
+
+bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
+  std::array<bool, kNumFingers> grip{};
+  std::array<Vec3, kNumFingers> points{};
+  for (int i = 0; i < kNumFingers; ++i) {
+    grip[i] = law_[i] == FingerLaw::kComposite && frame.tactile[i].in_contact;
+    points[i] = frame.tactile[i].point;
+  }
+  return estimator_.Update(frame.object, grip, points);
 }
 
 ForcePlan LocalManipulationController::PlanForces(
@@ -80,13 +92,14 @@ LocalOutput LocalManipulationController::Step(
   Pose m_ff = Pose::Identity(), m_fb = Pose::Identity();
   Vec3 resultant = Vec3::Zero();
   if (object.active) {
-    m_ff = position_planner_.LimitStep(
-        PositionPlanner::ObjectMotion(object.previous, object.target));
+    m_ff =
+        position_planner_.LimitStep(PositionPlanner::ObjectMotion(object.previous, object.target));
     m_fb = position_planner_.Feedback(object.estimate, object.target);
     const Vec3 e = object.target.translation() - object.estimate.translation();
     const double bound = config_.max_resultant;
     resultant_integral_ += config_.resultant_i * dt * e;
-    if (resultant_integral_.norm() > bound) resultant_integral_ *= bound / resultant_integral_.norm();
+    if (resultant_integral_.norm() > bound)
+      resultant_integral_ *= bound / resultant_integral_.norm();
     resultant = config_.resultant_p * e + resultant_integral_;
     if (resultant.norm() > bound) resultant *= bound / resultant.norm();
   } else {
@@ -156,8 +169,8 @@ LocalOutput LocalManipulationController::Step(
     fo.x_cmd = s.x_cmd;
 
     if (a.law != FingerLaw::kHold) {
-      const IkResult r = ik_.Solve(f, s.x_cmd, HandModel::Slice(q_des_, f),
-                                   HandModel::Slice(posture_, f));
+      const IkResult r =
+          ik_.Solve(f, s.x_cmd, HandModel::Slice(q_des_, f), HandModel::Slice(posture_, f));
       HandModel::Place(f, r.q, &q_des_);
       fo.ik_residual = r.residual;
     }

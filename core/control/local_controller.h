@@ -18,6 +18,7 @@
 #include "core/control/composite_controller.h"
 #include "core/control/finger_ik.h"
 #include "core/control/force_planner.h"
+#include "core/control/pose_estimator.h"
 #include "core/control/position_planner.h"
 #include "core/model/hand_model.h"
 
@@ -28,6 +29,7 @@ struct LocalControllerConfig {
   ForcePlannerConfig force;
   CompositeConfig composite;
   IkConfig ik;
+  PoseEstimatorConfig estimator;
   // the object's weight is unknown: a PI on the vision position error asks the force planner
   // for a resultant force that holds the object where it should be
   double resultant_p = 100.0;   // [N/m]
@@ -36,16 +38,16 @@ struct LocalControllerConfig {
   double normal_filter = 0.2;   // EMA weight of a new contact-normal sample per tick [-]
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
-  double max_lost_time = 0.5;   // a lost contact's last point stays in the force plan [s]
+  double max_lost_time = 0.5;  // a lost contact's last point stays in the force plan [s]
 };
 
 enum class FingerLaw : int { kHold = 0, kPosition = 1, kComposite = 2, kHybrid = 3 };
 
 struct FingerAssignment {
   FingerLaw law = FingerLaw::kHold;
-  Vec3 goal = Vec3::Zero();  // position and hybrid laws: fingertip centre goal, palm frame
-  double force = -1.0;       // composite: < 0 planned, else fixed; hybrid: the set force [N]
-  bool manipulating = false; // the object motion moves this finger's contact
+  Vec3 goal = Vec3::Zero();   // position and hybrid laws: fingertip centre goal, palm frame
+  double force = -1.0;        // composite: < 0 planned, else fixed; hybrid: the set force [N]
+  bool manipulating = false;  // the object motion moves this finger's contact
 };
 
 struct ObjectTarget {
@@ -80,6 +82,12 @@ class LocalManipulationController {
   void Reset(const SensorFrame& frame);
   // the posture the IK null space pulls towards (a comfortable grasp)
   void SetPosture(const JointVector& q) { posture_ = q; }
+  // the object pose estimate from this frame: vision fused with the contacts of the fingers
+  // that were in composite (grip) control last tick. Call before Step; false until vision
+  // has given a first pose.
+  bool UpdateEstimate(const SensorFrame& frame);
+  const Pose& estimate() const { return estimator_.pose(); }
+  const PoseEstimator& estimator() const { return estimator_; }
   // @pre frame.t >= the previous frame's t
   LocalOutput Step(const SensorFrame& frame, const ObjectTarget& object,
                    const std::array<FingerAssignment, kNumFingers>& assignment);
@@ -105,6 +113,7 @@ class LocalManipulationController {
   ForcePlanner force_planner_;
   CompositeController composite_;
   FingerIk ik_;
+  PoseEstimator estimator_;
 
   JointVector q_des_ = JointVector::Zero();
   JointVector posture_ = JointVector::Zero();

@@ -176,6 +176,14 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   c.explore_force = r.Double("explore_force", c.explore_force, Range::Closed(0, 10));
   c.explore_ramp = r.Double("explore_ramp", c.explore_ramp, Range::Closed(0, 10));
   c.pose_filter_time = r.Double("pose_filter_time", c.pose_filter_time, Range::Closed(0, 10));
+  // the object pose estimate: vision low-passed (pose_filter_time, both τ), fused with contacts
+  l.estimator.position_time = l.estimator.orientation_time = c.pose_filter_time;
+  const Reader est = r.MapOr("estimator");
+  l.estimator.tactile = est.Bool("tactile", l.estimator.tactile);
+  l.estimator.position_time =
+      est.Double("position_time", l.estimator.position_time, Range::Closed(0, 60));
+  l.estimator.orientation_time =
+      est.Double("orientation_time", l.estimator.orientation_time, Range::Closed(0, 60));
   c.auto_replan = r.Bool("auto_replan", c.auto_replan);
   c.replan_delay = r.Double("replan_delay", c.replan_delay, Range::Closed(0, 10));
 

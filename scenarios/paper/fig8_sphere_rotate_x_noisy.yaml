@@ -1,5 +1,6 @@
 # Paper Fig. 8b: as fig8_sphere_rotate_x.yaml with Gaussian vision position noise, sigma 0.5 cm.
-# The vision estimate is low-passed harder (pose_filter_time 0.3 s).
+# The controller is the noise-free one: its pose estimator (local_controller.yaml) fuses the
+# contacts with vision whatever the noise.
 # Acceptance (ground truth): orientation RMS <= 0.05 rad, grip force RMS
 # error <= 20 % of the desired force, no drop.
 include: [../common/hand.yaml, local_controller.yaml]
@@ -15,7 +16,6 @@ object:
   position: [0.085, 0.0, 0.055]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:
-  pose_filter_time: 0.3
   tasks:
     - {type: hold, duration: 1.0}
     - type: manipulate

@@ -6,14 +6,19 @@ controller:
   grip_force: 1.0            # mean planned grip force [N]
   force_direction: normal    # along the tip-geometry contact normal (centroid: the paper's)
   force_regularization: 0.01
-  min_force: 0.4             # [N]
+  # no grip contact below this [N]: light contacts slip first (stick-slip chatter on the
+  # side fingers) and give the least torque about the thumb-middle axis
+  min_force: 0.6
   explore_force: 0.1         # exploration finger's contact force [N]
-  pose_filter_time: 0.03     # vision low-pass [s]
+  # object pose estimate: the grip contacts carry it between vision frames (the rigid-contact
+  # assumption of eq. 2); vision pulls it towards itself with these time constants [s]: slowly
+  # in position (vision's noise is position noise), at once in orientation
+  estimator: {tactile: true, position_time: 1.0, orientation_time: 0.03}
   auto_replan: true
   position:
     max_step_rotation: 0.004     # rad per cycle
     max_step_translation: 0.0005 # m per cycle
-    rotation_gain: 0.01          # share of the orientation error corrected per cycle
+    rotation_gain: 0.02          # share of the orientation error corrected per cycle
     translation_gain: 0.03
     resultant_p: 100             # N/m: position error -> desired resultant force
     resultant_i: 1000            # N/(m s)
