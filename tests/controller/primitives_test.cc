@@ -3,9 +3,9 @@
 // the commanded tip behind the wall).
 #include "core/task/primitives.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tests/controller/test_util.h"
 
@@ -141,6 +141,54 @@ TEST_F(PrimitiveTest, HybridControlExploresWithASmallForce) {
   EXPECT_LT(std::sqrt(sq / f.size()), 0.03);
   EXPECT_LT((plant.tip() - goal).norm(), 0.003);
   EXPECT_EQ(p.role(), FingerRole::kExplore);
+}
+
+// a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
+// is judged on the low-passed force, so a flickering 0.1 N reading still converges
+TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
+  ConvergenceConfig c;  // dwell 0.1 s, band max(25 %, 0.03 N), filter 0.03 s
+  FingerHybridControl p(Vec3(0.08, 0, 0.09), 0.1, c, 0.4);
+  FingerView v;
+  v.tip = Vec3(0.08, 0, 0.09);
+  v.direction = -Vec3::UnitZ();
+  v.tactile.in_contact = true;
+  v.force_desired = 0.9;  // what the grip asked for last tick
+  v.tactile.force = 0.9;
+  FingerAssignment a = p.Assign(v);
+  EXPECT_EQ(a.law, FingerLaw::kHybrid);
+  EXPECT_NEAR(a.force, 0.9, 1e-12);
+  EXPECT_NEAR(p.ForceAt(0.2), 0.5, 1e-12);  // smoothstep half way
+  EXPECT_NEAR(p.ForceAt(0.4), 0.1, 1e-12);
+  EXPECT_NEAR(p.ForceAt(5.0), 0.1, 1e-12);
+  // the reading alternates 0.06 / 0.14 N: every single sample is out of the 0.03 N band
+  double t = 0, converged_at = -1;
+  for (int k = 1; k <= 500 && converged_at < 0; ++k) {
+    t = 0.002 * k;
+    v.t = t;
+    v.force_desired = a.force;
+    v.tactile.force = std::max(0.0, p.ForceAt(t)) + (k % 2 ? 0.04 : -0.04);
+    a = p.Assign(v);
+    EXPECT_GE(a.force, 0.1 - 1e-12);
+    if (p.Converged()) converged_at = t;
+  }
+  // not before the ramp is done (+ dwell), but soon after
+  EXPECT_GT(converged_at, 0.4 + c.dwell - 1e-9);
+  EXPECT_LT(converged_at, 0.4 + c.dwell + 0.15);
+}
+
+TEST(FingerHybridControl, NoRampWhenTheFingerAlreadyExplores) {
+  FingerHybridControl p(Vec3::Zero(), 0.1, ConvergenceConfig{}, 0.4);
+  FingerView v;
+  v.tactile.in_contact = true;
+  v.tactile.force = 0.1;
+  v.force_desired = 0.1;
+  double t = 0;
+  for (int k = 0; k < 100 && !p.Converged(); ++k) {
+    v.t = t = 0.002 * k;
+    EXPECT_NEAR(p.Assign(v).force, 0.1, 1e-12);
+  }
+  EXPECT_TRUE(p.Converged());
+  EXPECT_LT(t, 0.15);
 }
 
 TEST(ObjectCompositeManipulation, TargetsFollowTheProfile) {

@@ -70,10 +70,63 @@ TEST(RegraspPlanner, GuardsWaitForTheirEvents) {
   EXPECT_FALSE(p.Update({true, false, false, true, false}));
   EXPECT_TRUE(p.Update({true, true, false, true, false}));
   EXPECT_EQ(p.action().id, 3);
-  EXPECT_FALSE(p.Update({true, true, false, true, false}));  // grip not settled
+  EXPECT_FALSE(p.Update({true, true, false, true, false}));   // grip not settled
   EXPECT_TRUE(p.Update({false, false, false, false, true}));  // the timeout gives up waiting
   EXPECT_EQ(p.state(), kStateS1);
   EXPECT_EQ(p.plan().size(), 32u);
+}
+
+TEST(RegraspPlanner, CyclesRepeatTheRoleOrderAndEndInS1) {
+  RegraspPlanner p({3, false});
+  p.Start();
+  ASSERT_EQ(p.plan().size(), 36u);
+  int steps = 0;
+  while (!p.done()) {
+    // an action only starts from the state the FSM is in
+    EXPECT_EQ(p.action().entry, p.state()) << p.action().name;
+    ASSERT_TRUE(p.Update(All()));
+    ++steps;
+  }
+  EXPECT_EQ(steps, 36);
+  std::vector<int> want = {1};
+  for (int c = 0; c < 3; ++c) want.insert(want.end(), {2, 1, 3, 1, 4, 1, 5, 1});
+  EXPECT_EQ(p.visited(), want);
+  EXPECT_EQ(p.state(), kStateS1);
+  // done: nothing moves any more
+  EXPECT_FALSE(p.Update(All()));
+  EXPECT_EQ(p.visited().size(), want.size());
+}
+
+TEST(RegraspPlanner, ExplorationAndRotationGuardsAndTheirTimeouts) {
+  RegraspPlanner p({1, false});
+  p.Start();
+  EXPECT_EQ(p.action().id, 4);  // A4 R Exploration
+  RegraspEvents e;
+  e.motion_done = e.grip_settled = e.explorer_at_goal = true;  // none is A4's guard
+  EXPECT_FALSE(p.Update(e));
+  EXPECT_EQ(p.state(), kStateS1);
+  EXPECT_TRUE(p.Update({false, false, false, false, true}));  // timeout: explores anyway
+  EXPECT_EQ(p.state(), kStateS2);
+  EXPECT_EQ(p.action().id, 2);  // A2 TFM Rotate: T, F, M move the object, R does not
+  EXPECT_TRUE(p.action().rotating[0] && p.action().rotating[1] && p.action().rotating[2]);
+  EXPECT_FALSE(p.action().rotating[3]);
+  // a timeout never cuts the rotation itself short
+  EXPECT_FALSE(p.Update({true, false, false, false, true}));
+  EXPECT_TRUE(p.Update({false, false, false, true, true}));
+  EXPECT_EQ(p.action().id, 3);
+  EXPECT_EQ(p.state(), kStateS2);  // still S2 until R grips
+}
+
+TEST(RegraspPlanner, ExplorerOfEachState) {
+  EXPECT_EQ(ExplorerOf(kStateS1), -1);
+  EXPECT_EQ(ExplorerOf(kStateS2), Index(Finger::kRing));
+  EXPECT_EQ(ExplorerOf(kStateS3), Index(Finger::kMiddle));
+  EXPECT_EQ(ExplorerOf(kStateS4), Index(Finger::kFore));
+  EXPECT_EQ(ExplorerOf(kStateS5), Index(Finger::kThumb));
+  for (const RegraspAction& a : RegraspActions()) {
+    if (a.kind == ActionKind::kExplore) EXPECT_EQ(a.explorer, ExplorerOf(a.output)) << a.name;
+    if (a.kind == ActionKind::kGrip) EXPECT_EQ(a.explorer, ExplorerOf(a.entry)) << a.name;
+  }
 }
 
 PTask Task(int primitive, Transition until, FIstate entry) {
@@ -116,9 +169,9 @@ TEST(TaskDescription, RejectsAnUnreachableEntryState) {
 TEST(TaskDescription, RejectsAMissingTransition) {
   CTask t;
   const FIstate grip{true, FingerRole::kGrip};
-  t.fingers[2] = {Task(kPrimitiveHybrid, Transition::kNone, grip),
-                  Task(kPrimitiveComposite, Transition::kForceSettled,
-                       {true, FingerRole::kExplore})};
+  t.fingers[2] = {
+      Task(kPrimitiveHybrid, Transition::kNone, grip),
+      Task(kPrimitiveComposite, Transition::kForceSettled, {true, FingerRole::kExplore})};
   const auto issue = Validate(t, Gripping());
   ASSERT_TRUE(issue.has_value());
   EXPECT_EQ(issue->key, "until");
@@ -138,6 +191,29 @@ TEST(TaskDescription, RejectsMeaninglessTransitionsAndOutputs) {
   EXPECT_EQ(Validate(t, Gripping())->key, "output");
   t.fingers[0] = {Task(kPrimitivePosition, Transition::kTime, grip)};
   EXPECT_EQ(Validate(t, Gripping())->key, "duration");
+}
+
+TEST(TaskDescription, RejectsExploringOutOfContactAndBadMotion) {
+  CTask t;
+  const FIstate free{false, FingerRole::kFree};
+  std::array<FIstate, kNumFingers> initial = Gripping();
+  initial[3] = free;
+  t.fingers[3] = {Task(kPrimitiveHybrid, Transition::kReached, free)};
+  auto issue = Validate(t, initial);
+  ASSERT_TRUE(issue.has_value());
+  EXPECT_EQ(issue->finger, 3);
+  EXPECT_EQ(issue->key, "entry");
+  EXPECT_NE(issue->message.find("must start in contact"), std::string::npos);
+  // approach first (position control until contact), then explore: fine
+  t.fingers[3] = {Task(kPrimitivePosition, Transition::kContact, free),
+                  Task(kPrimitiveHybrid, Transition::kReached, {true, FingerRole::kFree})};
+  EXPECT_FALSE(Validate(t, initial).has_value());
+  CTask m;
+  m.motion = {{Vec3(0.1, 0, 0), Vec3::Zero(), 0.0}};
+  issue = Validate(m, Gripping());
+  ASSERT_TRUE(issue.has_value());
+  EXPECT_EQ(issue->finger, -1);
+  EXPECT_EQ(issue->key, "motion");
 }
 
 }  // namespace
