@@ -39,8 +39,8 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
   }
   if (mean < 1e-9) return plan;
   // reference in the null space of the direction matrix, scaled to the grip levels
-  const double alpha = std::max(config_.grip_force / mean,
-                                least > 1e-9 ? config_.min_force / least : 0.0);
+  const double alpha =
+      std::max(config_.grip_force / mean, least > 1e-9 ? config_.min_force / least : 0.0);
 
   // balance the fixed forces towards the desired resultant: δ = (UᵀU + λI)⁻¹ Uᵀ (F_d - b)
   Vec3 b = -resultant;
@@ -56,15 +56,63 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
   if (given) b += U * ref;
   const Eigen::VectorXd delta = -A.ldlt().solve(U.transpose() * b);
 
-  // more of the null-space reference where the balance would push a contact below the minimum
-  double scale = alpha;
-  for (int k = 0; k < m; ++k) {
-    const int i = balancing[k];
-    if (dist[i] > 1e-9) scale = std::max(scale, (config_.min_force - delta[k]) / dist[i]);
-  }
-  for (int k = 0; k < m; ++k) {
-    const int i = balancing[k];
-    plan.magnitude[i] = std::max(config_.min_force, scale * dist[i] + delta[k]);
+  if (given) {
+    // given directions: the reference is no null-space solution, so scaling it up balances
+    // nothing (where the directions cannot balance, it only inflated every force). Instead
+    // the regularised least squares with the bound f >= min_force: contacts the solution
+    // pushes below the bound are held there and the others solved again (active set).
+    std::vector<bool> held(m, false);
+    Eigen::VectorXd f = ref;
+    for (int pass = 0; pass <= m; ++pass) {
+      bool changed = pass == 0;
+      for (int k = 0; k < m; ++k) {
+        if (!held[k] && f[k] < config_.min_force && pass > 0) {
+          held[k] = true;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+      // free contacts: (UfᵀUf + λI) x = Ufᵀ(F_d - b_fixed - Uh min) + λ ref_f
+      Vec3 rhs = -b + U * ref;  // F_d - b_fixed
+      std::vector<int> free;
+      for (int k = 0; k < m; ++k) {
+        if (held[k])
+          rhs -= config_.min_force * U.col(k);
+        else
+          free.push_back(k);
+      }
+      for (int k = 0; k < m; ++k)
+        if (held[k]) f[k] = config_.min_force;
+      if (free.empty()) break;
+      const int nf = static_cast<int>(free.size());
+      // one more row holds the grip level: the mean force stays grip_force
+      Eigen::MatrixXd Uf(4, nf);
+      Eigen::VectorXd rf(nf);
+      for (int j = 0; j < nf; ++j) {
+        Uf.block<3, 1>(0, j) = U.col(free[j]);
+        Uf(3, j) = 1.0;
+        rf[j] = ref[free[j]];
+      }
+      Eigen::Vector4d target;
+      target << rhs, m * config_.grip_force - (m - nf) * config_.min_force;
+      const Eigen::MatrixXd Af =
+          Uf.transpose() * Uf + config_.regularization * Eigen::MatrixXd::Identity(nf, nf);
+      const Eigen::VectorXd x =
+          Af.ldlt().solve(Uf.transpose() * target + config_.regularization * rf);
+      for (int j = 0; j < nf; ++j) f[free[j]] = x[j];
+    }
+    for (int k = 0; k < m; ++k) plan.magnitude[balancing[k]] = std::max(config_.min_force, f[k]);
+  } else {
+    // more of the null-space reference where the balance would push a contact below the minimum
+    double scale = alpha;
+    for (int k = 0; k < m; ++k) {
+      const int i = balancing[k];
+      if (dist[i] > 1e-9) scale = std::max(scale, (config_.min_force - delta[k]) / dist[i]);
+    }
+    for (int k = 0; k < m; ++k) {
+      const int i = balancing[k];
+      plan.magnitude[i] = std::max(config_.min_force, scale * dist[i] + delta[k]);
+    }
   }
   for (int i = 0; i < n; ++i) {
     if (contacts[i].fixed_force >= 0) plan.magnitude[i] = contacts[i].fixed_force;
