@@ -1,0 +1,59 @@
+# The grasp of the finger-gait scenarios (paper Fig. 4, Fig. 9, Fig. 10, large-scale rotation):
+# the local manipulation controller of local_controller.yaml with a grasp in which ANY three
+# fingers hold the object against gravity (-z), so each finger in turn may explore.
+#
+# The four set contacts lie on one great circle of the object in the palm's y-z plane (normals
+# +-y, +-z, the "cross"): T below, M on top, F on the +y side, R on the -y side. Three contact
+# points then always span a plane that contains gravity (z) and the rotation axis (x) is its
+# normal, so the centroid force plan of any three grip fingers balances in that plane; with T
+# exploring, F and R squeeze laterally and friction carries the weight. In the fig10 layout of
+# local_controller.yaml, F, M and R all touch the top: with T at 0.1 N nothing holds the object.
+#
+# Workspace: a rotation step moves the three grip contacts with the object (eq. 2), the
+# explorer slides back to its comfortable contact; over a cycle each finger is carried up to
+# three steps (30 deg) before it slides back. The comfortable contacts are therefore set at
+# -15 deg about x from the cross, so every finger works in -15..+15 deg around it.
+# Object centre (0.085, 0, 0.05), contacts at r + tip radius = 0.037 m from it.
+# Tip targets and postures: IK on the HandModel (scratch program, see the issue 4 note).
+controller:
+  type: manipulation
+  grip_force: 1.0            # mean planned grip force [N]
+  force_direction: centroid  # the paper's planner: any three contacts balance in their plane (normal: TMR winds up)
+  force_regularization: 0.01
+  min_force: 0.4             # [N]
+  explore_force: 0.1         # exploration finger's contact force [N]
+  pose_filter_time: 0.03     # vision low-pass [s]
+  auto_replan: true
+  position:
+    max_step_rotation: 0.004     # rad per cycle
+    max_step_translation: 0.0005 # m per cycle
+    rotation_gain: 0.01          # share of the orientation error corrected per cycle
+    translation_gain: 0.03
+    resultant_p: 100             # N/m: position error -> desired resultant force
+    resultant_i: 1000            # N/(m s)
+    max_resultant: 1.5           # N
+  composite:
+    force_p: 0.0008             # side contacts push with the abduction joint: ~900 N/m at the tip (vs ~200 on top); 0.002 chatters
+    force_i: 0.04
+    max_force_offset: 0.02
+    max_lead: 0.008
+    tangent_gain: 3.0
+    max_speed: 0.04
+  ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
+  convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
+  grasp:
+    # fingertip centres where the set contacts are expected (palm frame) [m]
+    points:
+      T: [0.0937, -0.0089, 0.0118]
+      F: [0.0694, 0.0353, 0.0419]
+      M: [0.0855, 0.0095, 0.0803]
+      R: [0.0694, -0.0321, 0.0600]
+    standoff: 0.015
+    overshoot: 0.015
+    stable_time: 0.3
+    release_wait: 0.4
+    posture:
+      T: [-0.090, 0.198, 0.370, 1.100]
+      F: [0.193, 0.363, 1.214, 1.107]
+      M: [-0.117, 0.578, 0.308, 0.873]
+      R: [-0.188, 0.131, 1.369, 0.523]
