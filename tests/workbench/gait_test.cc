@@ -1,0 +1,140 @@
+// The finger-gait scenarios (paper Fig. 4, 9, 10, §III.B): snapshots of the Fig. 9 and Fig. 10
+// traces, and acceptance from ground truth (exploration force, the regrasp state sequence, the
+// large-scale rotation, recovery from a knocked-off finger).
+//
+// Goldens: tests/workbench/golden/fig9_ring_exploration.csv, fig10_finger_gait.csv (trace
+// decimation 25). Regenerate them deliberately, and say why in the commit, with:
+//   INHAND_UPDATE_GOLDEN=1 ctest --preset default -R GaitSnapshot
+#include <gmock/gmock.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/trace/trace_diff.h"
+#include "core/trace/trace_table.h"
+#include "tests/workbench/test_util.h"
+
+namespace inhand {
+namespace {
+
+namespace fs = std::filesystem;
+
+double Metric(const app::RunResult& r, const std::string& key) {
+  for (const auto& [k, v] : r.metrics)
+    if (k == key) return v;
+  ADD_FAILURE() << "no metric " << key;
+  return NAN;
+}
+
+app::RunResult RunPaper(const std::string& name, const std::string& dir,
+                        const std::vector<std::string>& sets = {}) {
+  const auto s = testing::LoadWith(testing::Source("scenarios/paper/" + name + ".yaml"), sets);
+  return testing::RunQuiet(s, dir);
+}
+
+// The same binary on the same machine reproduces a trace exactly; the tolerances absorb
+// floating-point differences between compilers and CPUs (positions 0.5 mm, forces 0.05 N,
+// joints 5 mrad) while the FSM state, phase, roles and primitives must match exactly.
+void ExpectMatchesGolden(const std::string& name) {
+  const std::string dir = testing::FreshDir("snap");
+  const auto r = RunPaper(name, dir, {"outputs.trace_decimation=25"});
+  ASSERT_TRUE(r.ok) << r.error;
+  const std::string golden = std::string(INHAND_GOLDEN_DIR) + "/" + name + ".csv";
+  if (std::getenv("INHAND_UPDATE_GOLDEN")) {
+    fs::copy_file(dir + "/trace.csv", golden, fs::copy_options::overwrite_existing);
+    GTEST_SKIP() << "golden trace rewritten: " << golden;
+  }
+  const auto tol = ParseTolerances(
+      "obj/*=5e-4,finger/*=0.05,joint/*=5e-3,obj/true/quat/*=5e-3,obj/true/rel_rot/*=5e-3,"
+      "obj/true/cum_rot/*=5e-3,obj/true/vel/*=5e-3,obj/true/angvel/*=0.05,obj/est/quat/*=5e-3,"
+      "obj/target/quat/*=5e-3,task/des_rot/*=5e-3,"
+      "finger/T/point/*=5e-4,finger/F/point/*=5e-4,finger/M/point/*=5e-4,finger/R/point/*=5e-4,"
+      "finger/T/point_true/*=5e-4,finger/F/point_true/*=5e-4,finger/M/point_true/*=5e-4,"
+      "finger/R/point_true/*=5e-4,finger/T/role=0,finger/F/role=0,finger/M/role=0,"
+      "finger/R/role=0,finger/T/primitive=0,finger/F/primitive=0,finger/M/primitive=0,"
+      "finger/R/primitive=0,finger/T/contact=0,finger/F/contact=0,finger/M/contact=0,"
+      "finger/R/contact=0");
+  const auto d =
+      DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden), tol, 1e-9);
+  EXPECT_TRUE(d.equal) << d.summary << "\n  " << (d.notes.empty() ? "" : d.notes.front());
+}
+
+TEST(GaitSnapshot, Fig9RingExplorationTraceMatchesTheGolden) {
+  ExpectMatchesGolden("fig9_ring_exploration");
+}
+
+TEST(GaitSnapshot, Fig10FingerGaitTraceMatchesTheGolden) {
+  ExpectMatchesGolden("fig10_finger_gait");
+}
+
+// Fig. 9: the ring finger explores with 0.1 N while T, F, M hold the sphere with planned forces
+TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForce) {
+  const auto r = RunPaper("fig9_ring_exploration", testing::FreshDir("run"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_LE(Metric(r, "fingers.R.explore_force_rms_error_N"), 0.03);
+}
+
+// Fig. 10: one period of role switching, R, M, F, T exploring in turn, every change through S1
+TEST(GaitAcceptance, Fig10OnePeriodOfRoleSwitching) {
+  const auto r = RunPaper("fig10_finger_gait", testing::FreshDir("run"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
+  EXPECT_EQ(Metric(r, "regrasp.cycles_completed"), 1.0);
+  // four 10 deg steps, from the true pose
+  EXPECT_NEAR(Metric(r, "rotation.cumulative_x_rad"), 4 * 0.1745, 0.05);
+}
+
+// Large-scale rotation: repeated gait cycles turn the sphere by more than 2 pi about x
+TEST(GaitAcceptance, LargeScaleSphereTurnsMoreThanTwoPi) {
+  const auto r = RunPaper("large_scale_sphere_x", testing::FreshDir("run"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_GE(Metric(r, "rotation.cumulative_x_rad"), 2 * M_PI);
+  EXPECT_EQ(Metric(r, "regrasp.cycles_completed"), 10.0);
+  EXPECT_GT(Metric(r, "regrasp.rate_x_rad_per_s"), 0.05);
+}
+
+// Contingency: an impulse knocks F off; auto-replan re-approaches it while the others hold, its
+// true force comes back to the desired one, and the regrasp period afterwards completes
+TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
+  const std::string dir = testing::FreshDir("run");
+  const auto r = RunPaper("contingency_knock_finger", dir);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
+  const auto& time = t.time();
+  const auto& phase = t.Column("task/phase");
+  const auto& f_true = t.Column("finger/F/force_true");
+  const auto& f_des = t.Column("finger/F/force_des");
+  constexpr double kKnock = 2.5;  // the disturbance in the scenario
+  double lost = -1, replan_start = -1, replan_end = -1;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (time[i] < kKnock) continue;
+    if (lost < 0 && f_true[i] < 1e-3) lost = time[i];
+    if (std::lround(phase[i]) == 8) {
+      if (replan_start < 0) replan_start = time[i];
+      replan_end = time[i];
+    }
+  }
+  ASSERT_GT(lost, 0) << "the knock did not take F off the object";
+  ASSERT_GT(replan_start, 0) << "no auto-replan after the knock";
+  EXPECT_LT(replan_start - lost, 0.2);
+  EXPECT_LT(replan_end, kKnock + 1.0) << "the re-grip took too long";
+  // from 0.2 s after the re-grip until the regrasp task starts, F holds its planned force
+  double sq = 0;
+  int n = 0;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (time[i] < replan_end + 0.2 || std::lround(phase[i]) != 5) continue;
+    sq += std::pow((f_true[i] - f_des[i]) / f_des[i], 2);
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  EXPECT_LT(std::sqrt(sq / n), 0.25);
+}
+
+}  // namespace
+}  // namespace inhand
