@@ -23,6 +23,10 @@ controller:
   min_force: 0.4             # [N]
   explore_force: 0.1         # exploration finger's contact force [N]
   pose_filter_time: 0.03     # vision low-pass [s]
+  # as local_controller.yaml: the grip contacts carry the pose between vision frames, vision
+  # pulls the position back slowly (0.5 cm noise: 7 gait cycles before the S4 drop vs 1 with a
+  # plain 0.3 s low-pass)
+  estimator: {tactile: true, position_time: 1.0, orientation_time: 0.03}
   auto_replan: true
   position:
     max_step_rotation: 0.004     # rad per cycle

@@ -25,7 +25,6 @@ object:
   position: [0.08, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:
-  pose_filter_time: 0.3
   tasks:
     - {type: hold, duration: 0.5}
     - type: regrasp
