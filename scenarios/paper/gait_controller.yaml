@@ -17,10 +17,11 @@
 # Tip targets and postures: IK on the HandModel (scratch program, see the issue 4 note).
 controller:
   type: manipulation
-  grip_force: 1.0            # mean planned grip force [N]
+  grip_force: 1.4            # mean planned grip force [N]; with a side finger exploring the
+                             # opposite side finger is balanced by T/M friction only (S2, S4)
   force_direction: centroid  # the paper's planner: any three contacts balance in their plane (normal: TMR winds up)
   force_regularization: 0.01
-  min_force: 0.4             # [N]
+  min_force: 0.6             # [N]; 0.4: M or F loses contact in S2/S4 under 0.5 cm noise
   explore_force: 0.1         # exploration finger's contact force [N]
   pose_filter_time: 0.03     # vision low-pass [s]
   # as local_controller.yaml: the grip contacts carry the pose between vision frames, vision
