@@ -1,5 +1,5 @@
 # Contingency (paper §III.B, "unexpectedly finger leave the object surface"): while the hand
-# holds the sphere in the gait grasp, an impulse on the object (0.02 s of 9 N along -y, 0.18 N s)
+# holds the sphere in the gait grasp, an impulse on the object (0.02 s of 12 N along -y, 0.24 N s)
 # pushes it away from F (the +y side contact) and knocks F off. Auto-replan: the tactile loss
 # is detected, F re-approaches its last contact along its last force direction and grips again
 # while T, M and R hold; the task waits for it, then goes on with one regrasp period.
@@ -25,7 +25,7 @@ object:
   position: [0.08, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
   disturbances:
-    - {time: 2.5, duration: 0.02, force: [0.0, -9.0, 0.0]}
+    - {time: 2.5, duration: 0.02, force: [0.0, -12.0, 0.0]}
 controller:
   tasks:
     - {type: hold, duration: 2.0}
