@@ -1,9 +1,10 @@
 # Large-scale rotation (paper §II.C, Fig. 4): 5 regrasp cycles of 4 x 10 deg on the gait grasp
-# of gait_controller.yaml. R, M, F and T in turn become the exploration finger (0.1 N), slide
-# back to their comfortable contact while the other three rotate the object 10 deg about x, and
-# grip again, so the hand's workspace never runs out.
-# Acceptance (ground truth): cumulative rotation about x >= pi, no drop.
-include: [../common/hand.yaml, gait_controller.yaml]
+# of gait_cylinder_controller.yaml (at the cylinder's near end). R, M, F and T in turn become
+# the exploration finger (0.1 N), slide back to their comfortable contact while the other three
+# rotate the object 10 deg about x, and grip again, so the hand's workspace never runs out.
+# Acceptance (ground truth): cumulative rotation about x >= pi, no drop. NOT MET: drops in the
+# first S5 (see gait_cylinder_controller.yaml).
+include: [../common/hand.yaml, gait_cylinder_controller.yaml]
 name: large_scale_cylinder_x
 description: repeated regrasp cycles rotate the cylinder by more than pi about its axis (x)
 seed: 1
@@ -11,10 +12,10 @@ duration: 45.0
 hand:
   # fingers open 2 cm outside the gait grasp
   initial_q:
-    T: [-0.128, -0.007, 0.367, 1.183]
-    F: [-0.264, 0.301, 1.302, 1.185]
-    M: [-0.146, 0.871, -0.081, -0.073]
-    R: [0.088, 0.015, 1.368, 0.540]
+    T: [-0.182, -0.154, 0.846, 1.5]
+    F: [-0.320, 0.297, 1.581, 0.254]
+    M: [-0.146, 0.378, 0.679, -0.115]
+    R: [0.118, 0.188, 1.322, 0.146]
 object:
   shape: cylinder
   radius: 0.025
@@ -22,7 +23,7 @@ object:
   rpy: [0.0, 1.5707963267948966, 0.0]
   mass: 0.08
   friction: [1.0, 0.005, 0.0001]
-  position: [0.08, 0.0, 0.045]
+  position: [0.108, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:
   tasks:
