@@ -19,7 +19,9 @@ controller:
   type: manipulation
   grip_force: 1.4            # mean planned grip force [N]; with a side finger exploring the
                              # opposite side finger is balanced by T/M friction only (S2, S4)
-  force_direction: centroid  # the paper's planner: any three contacts balance in their plane (normal: TMR winds up)
+  # the paper's planner: any three contacts balance in their plane (normal directions: in S4
+  # R is left alone against T/M and the resultant PI winds up)
+  force_direction: centroid
   force_regularization: 0.01
   min_force: 0.6             # [N]; 0.4: M or F loses contact in S2/S4 under 0.5 cm noise
   explore_force: 0.1         # exploration finger's contact force [N]
@@ -38,7 +40,9 @@ controller:
     resultant_i: 1000            # N/(m s)
     max_resultant: 1.5           # N
   composite:
-    force_p: 0.0008             # side contacts push with the abduction joint: ~900 N/m at the tip (vs ~200 on top); 0.002 chatters
+    # the side contacts push through the abduction joint: ~900 N/m at the tip (vs ~200 on top);
+    # 0.002 chatters there
+    force_p: 0.0008
     force_i: 0.04
     max_force_offset: 0.02
     max_lead: 0.008
