@@ -97,6 +97,41 @@ TEST(GaitAcceptance, LargeScaleSphereTurnsMoreThanTwoPi) {
   EXPECT_GT(Metric(r, "regrasp.rate_x_rad_per_s"), 0.05);
 }
 
+// Fig. 5 end to end: human handover -> approach -> contact -> grasp -> release -> hold ->
+// small-scale manipulation -> regrasp -> large-scale manipulation -> end, in one run
+TEST(GaitAcceptance, StatechartFromTheHandoverToTheEnd) {
+  const std::string dir = testing::FreshDir("run");
+  const auto r = RunPaper("statechart_sphere", dir);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(Metric(r, "released"), 1.0);
+  std::string cycle = " S2 S1 S3 S1 S4 S1 S5 S1";
+  EXPECT_EQ(r.state_sequence, "S1" + cycle + cycle + cycle);
+  EXPECT_NEAR(Metric(r, "rotation.cumulative_x_rad"), 12 * 0.1745, 0.1);
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
+  const auto& phase = t.Column("task/phase");
+  const auto& holding = t.Column("human/holding");
+  const auto& motion = t.Column("task/motion_active");
+  const auto& state = t.Column("task/state");
+  std::vector<long> phases;
+  bool held_in_approach = false, released_after_request = false;
+  bool small_scale = false;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    const long p = std::lround(phase[i]);
+    if (phases.empty() || phases.back() != p) phases.push_back(p);
+    if (p == 1 && holding[i] > 0.5) held_in_approach = true;
+    if (p >= 4 && holding[i] < 0.5 && !released_after_request) released_after_request = true;
+    EXPECT_FALSE(p < 4 && holding[i] < 0.5) << "the human let go before the grasp was stable";
+    // the small-scale task: motion tracked outside the regrasp FSM
+    if (p == 6 && motion[i] > 0.5 && std::lround(state[i]) == 0) small_scale = true;
+  }
+  EXPECT_TRUE(held_in_approach);
+  EXPECT_TRUE(released_after_request);
+  EXPECT_TRUE(small_scale);
+  // approach, contact, grasp, release requested, hold, tasks, the last hold, end
+  EXPECT_EQ(phases, (std::vector<long>{1, 2, 3, 4, 5, 6, 5, 7}));
+}
+
 // Contingency: an impulse knocks F off; auto-replan re-approaches it while the others hold, its
 // true force comes back to the desired one, and the regrasp period afterwards completes
 TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
