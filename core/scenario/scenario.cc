@@ -190,6 +190,7 @@ void ReadHand(const Reader& r, HandSpec* h) {
   h->friction = r.Double("friction", h->friction, Range::OpenClosed(0, 10));
   h->pad_condim = r.Int("pad_condim", h->pad_condim, Range::Closed(3, 6));
   if (h->pad_condim == 5) r.FailAt("pad_condim", "must be 3, 4 or 6");
+  h->pad_timeconst = r.Double("pad_timeconst", h->pad_timeconst, Range::Closed(0.001, 1.0));
   h->tactile_threshold = r.Double("tactile_threshold", h->tactile_threshold, Range::Closed(0, 10));
   r.Finish();
 }

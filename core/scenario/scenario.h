@@ -35,6 +35,8 @@ struct HandSpec {
   // contact model at the fingertip pads: 3 point contact with friction, 4 adds torsional
   // friction (a soft pad), 6 adds rolling friction
   int pad_condim = 4;
+  // stiffness of the fingertip pads: MuJoCo contact time constant [s] (>= 2 physics steps)
+  double pad_timeconst = 0.004;
   double tactile_threshold = 0.02;  // smallest force a pad reports as contact [N]
 };
 

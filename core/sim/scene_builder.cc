@@ -192,7 +192,8 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   x.Line() << "<default class=\"hand\"><geom contype=\"1\" conaffinity=\"0\" condim=\"3\" "
               "rgba=\"0.55 0.57 0.6 1\" solref=\"0.004 1\"/></default>\n";
   x.Line() << "<default class=\"pad\"><geom contype=\"1\" conaffinity=\"0\" condim=\"4\" "
-              "rgba=\"0.25 0.27 0.3 1\" solref=\"0.004 1\" solimp=\"0.9 0.95 0.001\"/></default>\n";
+              "rgba=\"0.25 0.27 0.3 1\" solref=\""
+           << s.hand.pad_timeconst << " 1\" solimp=\"0.9 0.95 0.001\"/></default>\n";
   x.Line() << "<default class=\"object\"><geom contype=\"2\" conaffinity=\"1\" condim=\"3\" "
               "rgba=\"0.85 0.55 0.2 1\" solref=\"0.004 1\"/></default>\n";
   --x.depth;

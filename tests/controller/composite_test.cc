@@ -1,8 +1,8 @@
-#include "core/control/composite_controller.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "core/control/composite_controller.h"
 
 namespace inhand {
 namespace {
@@ -53,8 +53,8 @@ TEST(CompositeController, PositionChannelMovesTheReference) {
   s.x_cmd = tip;
   law.StartForce(&s, tip, Vec3::Zero());
   // no force channel (zero direction): the command is tip + ff + fb
-  const Vec3 x = law.Composite(&s, tip, Vec3(0, 0.001, 0), Vec3(0, 0, 0.002), Vec3::Zero(), 1.0,
-                               0.0, 0.002);
+  const Vec3 x =
+      law.Composite(&s, tip, Vec3(0, 0.001, 0), Vec3(0, 0, 0.002), Vec3::Zero(), 1.0, 0.0, 0.002);
   EXPECT_TRUE(x.isApprox(tip + Vec3(0, 0.001, 0.002)));
 }
 
@@ -89,6 +89,38 @@ TEST(CompositeController, PositionLawIsSpeedBounded) {
   law.StartPosition(&s, Vec3::Zero());
   const Vec3 x = law.Position(&s, Vec3(1, 0, 0), 0.01);
   EXPECT_NEAR(x.norm(), 0.0005, 1e-12);
+}
+
+}  // namespace
+}  // namespace inhand
+
+namespace inhand {
+namespace {
+
+// a grip finger (1 N on the spring wall) becoming an explorer at 0.1 N: starting the hybrid law
+// with the set-point scales the held depth, so the force is near 0.1 N within a few ticks
+// instead of integrating down over a time constant
+TEST(CompositeController, SwitchToASmallerForceScalesTheHeldDepth) {
+  const CompositeController law;
+  for (const bool scaled : {false, true}) {
+    SpringContact plant;
+    FingerLawState s;
+    s.x_cmd = Vec3(plant.wall + 1.0 / plant.k, plant.tip.y(), plant.tip.z());  // holding 1 N
+    plant.Step(s.x_cmd);
+    ASSERT_NEAR(plant.force, 1.0, 1e-9);
+    if (scaled) {
+      law.StartForce(&s, plant.tip, Vec3::UnitX(), 0.1, plant.force);
+    } else {
+      law.StartForce(&s, plant.tip, Vec3::UnitX());
+    }
+    for (int k = 0; k < 5; ++k)  // 10 ms
+      plant.Step(law.Hybrid(&s, plant.tip, plant.tip, Vec3::UnitX(), 0.1, plant.force, 0.002));
+    if (scaled) {
+      EXPECT_NEAR(plant.force, 0.1, 0.02);
+    } else {
+      EXPECT_GT(plant.force, 0.5);
+    }
+  }
 }
 
 }  // namespace
