@@ -12,7 +12,7 @@
 namespace inhand {
 
 struct IkConfig {
-  double damping = 0.01;        // DLS damping lambda [m]
+  double damping = 0.01;  // DLS damping lambda [m]
   int max_iterations = 8;
   double tolerance = 1e-5;      // [m]
   double null_gain = 0.05;      // posture pull per iteration [-]

@@ -24,9 +24,9 @@
 namespace inhand {
 
 struct ForcePlannerConfig {
-  double grip_force = 1.0;      // mean force over the balancing contacts [N]
-  double min_force = 0.3;       // no balancing contact gets less [N]
-  double regularization = 0.05; // λ: how far the balance may bend the reference [-]
+  double grip_force = 1.0;       // mean force over the balancing contacts [N]
+  double min_force = 0.3;        // no balancing contact gets less [N]
+  double regularization = 0.05;  // λ: how far the balance may bend the reference [-]
 };
 
 struct PlannedContact {
@@ -39,11 +39,11 @@ struct PlannedContact {
 
 struct ForcePlan {
   Vec3 centroid = Vec3::Zero();
-  std::vector<Vec3> direction;   // unit, force on the object
-  std::vector<double> magnitude; // [N]
+  std::vector<Vec3> direction;    // unit, force on the object
+  std::vector<double> magnitude;  // [N]
   Vec3 resultant_force = Vec3::Zero();
   Vec3 resultant_moment = Vec3::Zero();  // about the centroid
-  bool valid = false;  // false with fewer than two balancing contacts
+  bool valid = false;                    // false with fewer than two balancing contacts
 };
 
 class ForcePlanner {

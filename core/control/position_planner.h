@@ -18,8 +18,8 @@
 namespace inhand {
 
 struct PositionPlannerConfig {
-  double max_step_rotation = 0.004;     // |rotation of M| per cycle [rad]
-  double max_step_translation = 0.0005; // |translation of M| per cycle [m]
+  double max_step_rotation = 0.004;      // |rotation of M| per cycle [rad]
+  double max_step_translation = 0.0005;  // |translation of M| per cycle [m]
   // P on position: the share of the pose error O^-1 O' corrected per cycle [-]
   double rotation_gain = 0.05;
   double translation_gain = 0.05;

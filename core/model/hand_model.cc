@@ -1,11 +1,11 @@
 #include "core/model/hand_model.h"
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include <urdf_parser/urdf_parser.h>
 
 namespace inhand {
 namespace {
@@ -31,8 +31,7 @@ double TipRadius(const urdf::Link& tip) {
   return -1.0;
 }
 
-HandModel::Chain ReadChain(const urdf::ModelInterface& model, Finger f,
-                           const std::string& origin) {
+HandModel::Chain ReadChain(const urdf::ModelInterface& model, Finger f, const std::string& origin) {
   const std::string prefix(1, Letter(f));
   const std::string tip_name = prefix + "_tip";
   urdf::LinkConstSharedPtr link = model.getLink(tip_name);

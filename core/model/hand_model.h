@@ -22,7 +22,7 @@ class HandModel {
   // one revolute joint: child frame = parent frame * origin * Rot(axis, q)
   struct Joint {
     std::string name;
-    Pose origin = Pose::Identity();  // fixed transforms before this joint folded in
+    Pose origin = Pose::Identity();   // fixed transforms before this joint folded in
     Vec3 axis = Vec3::UnitX();        // unit, in the joint frame
     double lower = 0.0, upper = 0.0;  // [rad]
   };

@@ -62,8 +62,9 @@ FIstate ReadFIstate(const Reader& r, const std::string& key, const FIstate& fall
   s.in_contact = m.Bool("contact", fallback.in_contact);
   const std::string role =
       m.Choice("role", std::string(RoleName(fallback.role)), {"free", "grip", "explore"});
-  s.role = role == "free" ? FingerRole::kFree : role == "grip" ? FingerRole::kGrip
-                                                               : FingerRole::kExplore;
+  s.role = role == "free"   ? FingerRole::kFree
+           : role == "grip" ? FingerRole::kGrip
+                            : FingerRole::kExplore;
   m.Finish();
   return s;
 }
@@ -89,13 +90,13 @@ PTask ReadPTask(const Reader& r) {
   p.name = r.String("name", "");
   if (!r.Has("primitive"))
     r.FailAt("primitive", "missing (one of none, position, composite, hybrid)");
-  const std::string prim =
-      r.Choice("primitive", "", {"none", "position", "composite", "hybrid"});
+  const std::string prim = r.Choice("primitive", "", {"none", "position", "composite", "hybrid"});
   PrimitiveFromName(prim, &p.primitive);
   p.entry = ReadFIstate(r, "entry", FIstate{});
   if (r.Has("until")) {
-    const std::string until = r.Choice(
-        "until", "", {"contact", "lost_contact", "reached", "force_settled", "motion_done", "time"});
+    const std::string until =
+        r.Choice("until", "",
+                 {"contact", "lost_contact", "reached", "force_settled", "motion_done", "time"});
     TransitionFromName(until, &p.transition);
   }
   p.output = ReadFIstate(r, "output", NaturalOutput(p.primitive, p.transition, p.entry));
@@ -170,8 +171,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   l.force.regularization =
       r.Double("force_regularization", l.force.regularization, Range::OpenClosed(0, 100));
   l.normal_filter = r.Double("normal_filter", l.normal_filter, Range::OpenClosed(0, 1));
-  l.normal_directions =
-      r.Choice("force_direction", "centroid", {"centroid", "normal"}) == "normal";
+  l.normal_directions = r.Choice("force_direction", "centroid", {"centroid", "normal"}) == "normal";
   l.max_lost_time = r.Double("max_lost_time", l.max_lost_time, Range::Closed(0, 10));
   c.explore_force = r.Double("explore_force", c.explore_force, Range::Closed(0, 10));
   c.explore_ramp = r.Double("explore_ramp", c.explore_ramp, Range::Closed(0, 10));
@@ -190,8 +190,8 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   const Reader pos = r.MapOr("position");
   l.position.max_step_rotation =
       pos.Double("max_step_rotation", l.position.max_step_rotation, Range::OpenClosed(0, 1));
-  l.position.max_step_translation =
-      pos.Double("max_step_translation", l.position.max_step_translation, Range::OpenClosed(0, 0.1));
+  l.position.max_step_translation = pos.Double(
+      "max_step_translation", l.position.max_step_translation, Range::OpenClosed(0, 0.1));
   l.position.rotation_gain =
       pos.Double("rotation_gain", l.position.rotation_gain, Range::Closed(0, 1));
   l.position.translation_gain =
@@ -261,8 +261,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
 }  // namespace
 
 std::unique_ptr<Controller> BuildController(const Reader& block, const HandModel& model) {
-  const std::string type =
-      block.Choice("type", "joint_grasp", {"joint_grasp", "manipulation"});
+  const std::string type = block.Choice("type", "joint_grasp", {"joint_grasp", "manipulation"});
   if (type == "manipulation") return BuildManipulation(block, model);
   return BuildJointGrasp(block, model);
 }

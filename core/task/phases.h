@@ -32,10 +32,10 @@ inline constexpr int kStateS4 = 4;  // TMR grip, F explores
 inline constexpr int kStateS5 = 5;  // FMR grip, T explores
 
 // DMPL primitive codes (paper §III.A)
-inline constexpr int kPrimitiveNone = 0;         // hold the last joint targets
-inline constexpr int kPrimitivePosition = 1;     // finger position control (free motion)
-inline constexpr int kPrimitiveComposite = 2;    // finger composite control (contact, force)
-inline constexpr int kPrimitiveHybrid = 3;       // finger hybrid control (exploring)
+inline constexpr int kPrimitiveNone = 0;       // hold the last joint targets
+inline constexpr int kPrimitivePosition = 1;   // finger position control (free motion)
+inline constexpr int kPrimitiveComposite = 2;  // finger composite control (contact, force)
+inline constexpr int kPrimitiveHybrid = 3;     // finger hybrid control (exploring)
 
 std::string_view PhaseName(int phase);
 // "none", "position", "composite", "hybrid"; false for anything else

@@ -25,8 +25,7 @@ RegraspAction Make(int id, std::string_view name, ActionKind kind, int entry, in
 
 const std::array<RegraspAction, 13>& RegraspActions() {
   using enum ActionKind;
-  constexpr Finger T = Finger::kThumb, F = Finger::kFore, M = Finger::kMiddle,
-                   R = Finger::kRing;
+  constexpr Finger T = Finger::kThumb, F = Finger::kFore, M = Finger::kMiddle, R = Finger::kRing;
   static const std::array<RegraspAction, 13> table = {
       Make(1, "A1 TFMR Rotate", kRotate, kStateS1, kStateS1, T),
       Make(2, "A2 TFM Rotate", kRotate, kStateS2, kStateS2, R),
@@ -63,8 +62,8 @@ int ExplorerOf(int state) {
 void RegraspPlanner::Start() {
   plan_.clear();
   // per explorer in the order R, M, F, T: (A1), exploration, rotation, grip
-  constexpr std::array<std::array<int, 3>, 4> kSteps = {{{4, 2, 3}, {7, 5, 6}, {10, 8, 9},
-                                                         {13, 11, 12}}};
+  constexpr std::array<std::array<int, 3>, 4> kSteps = {
+      {{4, 2, 3}, {7, 5, 6}, {10, 8, 9}, {13, 11, 12}}};
   for (int c = 0; c < config_.cycles; ++c) {
     for (const auto& s : kSteps) {
       if (config_.rotate_in_s1) plan_.push_back(1);

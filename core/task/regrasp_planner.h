@@ -23,11 +23,11 @@ namespace inhand {
 enum class ActionKind { kRotate, kGrip, kExplore };
 
 struct RegraspAction {
-  int id = 0;              // 1..13 (A1..A13)
-  std::string_view name;   // "A4 R Exploration"
+  int id = 0;             // 1..13 (A1..A13)
+  std::string_view name;  // "A4 R Exploration"
   ActionKind kind = ActionKind::kRotate;
   int entry = kStateS1, output = kStateS1;
-  int explorer = -1;       // finger index exploring during / switched by the action; -1: none
+  int explorer = -1;  // finger index exploring during / switched by the action; -1: none
   std::array<bool, kNumFingers> rotating{};  // fingers that move the object
   std::array<FIstate, kNumFingers> during{};
 };

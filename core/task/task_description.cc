@@ -90,8 +90,10 @@ std::optional<TaskIssue> Validate(const CTask& task,
       const FIstate natural = NaturalOutput(p.primitive, p.transition, p.entry);
       if (!(p.output == natural))
         return TaskIssue{i, k, "output",
-                         "output state " + Describe(p.output) + " does not follow from this "
-                         "primitive and transition, which leave " + Describe(natural)};
+                         "output state " + Describe(p.output) +
+                             " does not follow from this "
+                             "primitive and transition, which leave " +
+                             Describe(natural)};
       state = p.output;
     }
   }

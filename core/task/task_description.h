@@ -30,12 +30,12 @@ std::string Describe(const FIstate& s);
 
 enum class Transition : int {
   kNone = 0,
-  kContact,      // tactile contact sensed
-  kLostContact,  // tactile contact gone
-  kReached,      // the primitive reached its goal (position / hybrid)
-  kForceSettled, // sensed force within tolerance of the desired one
-  kMotionDone,   // the CTask's object motion has finished
-  kTime,         // `duration` seconds after the start
+  kContact,       // tactile contact sensed
+  kLostContact,   // tactile contact gone
+  kReached,       // the primitive reached its goal (position / hybrid)
+  kForceSettled,  // sensed force within tolerance of the desired one
+  kMotionDone,    // the CTask's object motion has finished
+  kTime,          // `duration` seconds after the start
 };
 std::string_view TransitionName(Transition t);
 bool TransitionFromName(std::string_view name, Transition* out);
@@ -45,12 +45,12 @@ struct PTask {
   int primitive = kPrimitiveNone;  // kPrimitive* (core/task/phases.h)
   FIstate entry, output;
   Transition transition = Transition::kNone;
-  double duration = 0.0;   // kTime: the time; otherwise a timeout (0: none) [s]
+  double duration = 0.0;  // kTime: the time; otherwise a timeout (0: none) [s]
   // goal of position / hybrid / composite-with-approach: the finger's nominal (comfortable)
   // contact plus an offset, or an absolute point; palm frame
   bool absolute = false;
   Vec3 point = Vec3::Zero();
-  double force = -1.0;     // composite: < 0 planned; hybrid: the set force [N]
+  double force = -1.0;        // composite: < 0 planned; hybrid: the set force [N]
   bool manipulating = false;  // composite: moves with the object motion
 };
 

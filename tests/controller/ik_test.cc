@@ -1,9 +1,8 @@
-#include "core/control/finger_ik.h"
+#include <gtest/gtest.h>
 
 #include <random>
 
-#include <gtest/gtest.h>
-
+#include "core/control/finger_ik.h"
 #include "tests/controller/test_util.h"
 
 namespace inhand {

@@ -1,6 +1,6 @@
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "core/control/force_planner.h"
 #include "core/control/position_planner.h"
@@ -58,9 +58,9 @@ TEST(PositionPlanner, LimitsTheStepPerCycle) {
 }
 
 TEST(ObjectMotionProfile, InterpolatesIntoSmallSteps) {
-  const ObjectMotionProfile p({{Vec3(0.2, 0, 0), Vec3::Zero(), 2.0},
-                               {Vec3::Zero(), Vec3(0, 0, 0.01), 1.0}},
-                              Interpolation::kLinear);
+  const ObjectMotionProfile p(
+      {{Vec3(0.2, 0, 0), Vec3::Zero(), 2.0}, {Vec3::Zero(), Vec3(0, 0, 0.01), 1.0}},
+      Interpolation::kLinear);
   EXPECT_DOUBLE_EQ(p.duration(), 3.0);
   Vec3 r, t;
   p.Sample(1.0, &r, &t);
@@ -72,8 +72,7 @@ TEST(ObjectMotionProfile, InterpolatesIntoSmallSteps) {
   EXPECT_TRUE(r.isZero());
   EXPECT_TRUE(t.isApprox(Vec3(0, 0, 0.01)));
   // minimum jerk: symmetric, zero slope at the ends
-  const ObjectMotionProfile mj({{Vec3(0.2, 0, 0), Vec3::Zero(), 2.0}},
-                               Interpolation::kMinimumJerk);
+  const ObjectMotionProfile mj({{Vec3(0.2, 0, 0), Vec3::Zero(), 2.0}}, Interpolation::kMinimumJerk);
   mj.Sample(1.0, &r, &t);
   EXPECT_NEAR(r.x(), 0.1, 1e-12);
   mj.Sample(0.01, &r, &t);

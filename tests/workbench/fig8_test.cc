@@ -15,13 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double Metric(const app::RunResult& r, const std::string& key) {
-  for (const auto& [k, v] : r.metrics)
-    if (k == key) return v;
-  ADD_FAILURE() << "no metric " << key;
-  return NAN;
-}
-
 app::RunResult RunScenario(const std::string& name,
                            const std::vector<std::string>& overrides = {}) {
   const auto s = testing::LoadWith(testing::Source("scenarios/paper/" + name + ".yaml"), overrides);
@@ -31,24 +24,26 @@ app::RunResult RunScenario(const std::string& name,
 TEST(Fig8, SphereRotatesAboutXAndBackWithinTheTargets) {
   const auto r = RunScenario("fig8_sphere_rotate_x");
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "released"), 1.0);
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
-  EXPECT_LE(Metric(r, "orientation.rms_error_rad"), 0.02);
-  EXPECT_LE(Metric(r, "orientation.final_error_rad"), 0.01);
-  EXPECT_GE(Metric(r, "orientation.peak_actual_rad"), 0.18);  // it did turn
+  EXPECT_EQ(testing::Metric(r, "released"), 1.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_LE(testing::Metric(r, "orientation.rms_error_rad"), 0.02);
+  EXPECT_LE(testing::Metric(r, "orientation.final_error_rad"), 0.01);
+  EXPECT_GE(testing::Metric(r, "orientation.peak_actual_rad"), 0.18);  // it did turn
   for (char f : {'T', 'F', 'M', 'R'})
-    EXPECT_LE(Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2) << f;
+    EXPECT_LE(testing::Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2)
+        << f;
 }
 
 TEST(Fig8, SphereRotatesWithNoisyVisionWithinTheTargets) {
   const auto r = RunScenario("fig8_sphere_rotate_x_noisy");
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "released"), 1.0);
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
-  EXPECT_LE(Metric(r, "orientation.rms_error_rad"), 0.05);
-  EXPECT_GE(Metric(r, "orientation.peak_actual_rad"), 0.15);
+  EXPECT_EQ(testing::Metric(r, "released"), 1.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_LE(testing::Metric(r, "orientation.rms_error_rad"), 0.05);
+  EXPECT_GE(testing::Metric(r, "orientation.peak_actual_rad"), 0.15);
   for (char f : {'T', 'F', 'M', 'R'})
-    EXPECT_LE(Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2) << f;
+    EXPECT_LE(testing::Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2)
+        << f;
 }
 
 // Refresh after an intended change in behaviour:
@@ -59,26 +54,7 @@ TEST(Fig8, SphereRotatesWithNoisyVisionWithinTheTargets) {
 // change in behaviour. The noisy run is seeded (seed 1), so its vision noise is the same.
 class Fig8Snapshot : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(Fig8Snapshot, TraceMatchesTheGolden) {
-  const std::string name = GetParam();
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/" + name + ".yaml"),
-                                   {"outputs.trace_decimation=25"});
-  const std::string dir = testing::FreshDir("snap_" + name);
-  ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
-  const std::string golden = std::string(INHAND_GOLDEN_DIR) + "/" + name + ".csv";
-  if (std::getenv("INHAND_UPDATE_GOLDEN")) {
-    fs::copy_file(dir + "/trace.csv", golden, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "golden trace rewritten: " << golden;
-  }
-  const auto tol = ParseTolerances(
-      "obj/*=5e-4,finger/*=0.05,joint/*=5e-3,obj/true/quat/*=5e-3,obj/est/quat/*=5e-3,"
-      "obj/target/quat/*=5e-3,obj/true/rel_rot/*=5e-3,obj/true/cum_rot/*=5e-3,"
-      "task/des_rot/*=5e-3,obj/true/vel/*=5e-3,obj/true/angvel/*=0.05,"
-      "finger/T/point/*=5e-4,finger/F/point/*=5e-4,finger/M/point/*=5e-4,finger/R/point/*=5e-4");
-  const auto r =
-      DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden), tol, 1e-9);
-  EXPECT_TRUE(r.equal) << r.summary << "\n  " << (r.notes.empty() ? "" : r.notes.front());
-}
+TEST_P(Fig8Snapshot, TraceMatchesTheGolden) { testing::ExpectTraceMatchesGolden(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Paper, Fig8Snapshot,
                          ::testing::Values("fig8_sphere_rotate_x", "fig8_sphere_rotate_x_noisy"));

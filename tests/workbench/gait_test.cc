@@ -20,44 +20,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double Metric(const app::RunResult& r, const std::string& key) {
-  for (const auto& [k, v] : r.metrics)
-    if (k == key) return v;
-  ADD_FAILURE() << "no metric " << key;
-  return NAN;
-}
-
-app::RunResult RunPaper(const std::string& name, const std::string& dir,
-                        const std::vector<std::string>& sets = {}) {
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/" + name + ".yaml"), sets);
-  return testing::RunQuiet(s, dir);
-}
-
 // The same binary on the same machine reproduces a trace exactly; the tolerances absorb
 // floating-point differences between compilers and CPUs (positions 0.5 mm, forces 0.05 N,
 // joints 5 mrad) while the FSM state, phase, roles and primitives must match exactly.
 void ExpectMatchesGolden(const std::string& name) {
-  const std::string dir = testing::FreshDir("snap");
-  const auto r = RunPaper(name, dir, {"outputs.trace_decimation=25"});
-  ASSERT_TRUE(r.ok) << r.error;
-  const std::string golden = std::string(INHAND_GOLDEN_DIR) + "/" + name + ".csv";
-  if (std::getenv("INHAND_UPDATE_GOLDEN")) {
-    fs::copy_file(dir + "/trace.csv", golden, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "golden trace rewritten: " << golden;
-  }
-  const auto tol = ParseTolerances(
-      "obj/*=5e-4,finger/*=0.05,joint/*=5e-3,obj/true/quat/*=5e-3,obj/true/rel_rot/*=5e-3,"
-      "obj/true/cum_rot/*=5e-3,obj/true/vel/*=5e-3,obj/true/angvel/*=0.05,obj/est/quat/*=5e-3,"
-      "obj/target/quat/*=5e-3,task/des_rot/*=5e-3,"
-      "finger/T/point/*=5e-4,finger/F/point/*=5e-4,finger/M/point/*=5e-4,finger/R/point/*=5e-4,"
+  testing::ExpectTraceMatchesGolden(
+      name,
       "finger/T/point_true/*=5e-4,finger/F/point_true/*=5e-4,finger/M/point_true/*=5e-4,"
       "finger/R/point_true/*=5e-4,finger/T/role=0,finger/F/role=0,finger/M/role=0,"
       "finger/R/role=0,finger/T/primitive=0,finger/F/primitive=0,finger/M/primitive=0,"
       "finger/R/primitive=0,finger/T/contact=0,finger/F/contact=0,finger/M/contact=0,"
-      "finger/R/contact=0");
-  const auto d =
-      DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden), tol, 1e-9);
-  EXPECT_TRUE(d.equal) << d.summary << "\n  " << (d.notes.empty() ? "" : d.notes.front());
+      "finger/R/contact=0,task/state=0,task/phase=0");
 }
 
 TEST(GaitSnapshot, Fig9RingExplorationTraceMatchesTheGolden) {
@@ -71,9 +44,9 @@ TEST(GaitSnapshot, Fig10FingerGaitTraceMatchesTheGolden) {
 // Fig. 9: the ring finger explores with 0.1 N while T, F, M hold the sphere with planned forces
 TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForceOnceSettled) {
   const std::string dir = testing::FreshDir("run");
-  const auto r = RunPaper("fig9_ring_exploration", dir);
+  const auto r = testing::RunPaper("fig9_ring_exploration", dir);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   // from the true contact force, once the ring finger has been exploring for 1 s
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
   const auto& role = t.Column("finger/R/role");
@@ -98,43 +71,43 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForceOnceSettled) {
 // tick. With elliptic friction cones the same run gives 0.027 N, but Fig. 8 then misses its
 // final-error target; see the issue note. Enable when the chatter is gone.
 TEST(GaitAcceptance, DISABLED_Fig9ExplorationForceRmsWithinTheIssueTarget) {
-  const auto r = RunPaper("fig9_ring_exploration", testing::FreshDir("run"));
+  const auto r = testing::RunPaper("fig9_ring_exploration", testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_LE(Metric(r, "fingers.R.explore_force_rms_error_N"), 0.03);
+  EXPECT_LE(testing::Metric(r, "fingers.R.explore_force_rms_error_N"), 0.03);
 }
 
 // Fig. 10: one period of role switching, R, M, F, T exploring in turn, every change through S1
 TEST(GaitAcceptance, Fig10OnePeriodOfRoleSwitching) {
-  const auto r = RunPaper("fig10_finger_gait", testing::FreshDir("run"));
+  const auto r = testing::RunPaper("fig10_finger_gait", testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
-  EXPECT_EQ(Metric(r, "regrasp.cycles_completed"), 1.0);
+  EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), 1.0);
   // four 10 deg steps, from the true pose
-  EXPECT_NEAR(Metric(r, "rotation.cumulative_x_rad"), 4 * 0.1745, 0.05);
+  EXPECT_NEAR(testing::Metric(r, "rotation.cumulative_x_rad"), 4 * 0.1745, 0.05);
 }
 
 // Large-scale rotation: repeated gait cycles turn the sphere by more than 2 pi about x
 TEST(GaitAcceptance, LargeScaleSphereTurnsMoreThanTwoPi) {
-  const auto r = RunPaper("large_scale_sphere_x", testing::FreshDir("run"));
+  const auto r = testing::RunPaper("large_scale_sphere_x", testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
-  EXPECT_GE(Metric(r, "rotation.cumulative_x_rad"), 2 * M_PI);
-  EXPECT_EQ(Metric(r, "regrasp.cycles_completed"), 10.0);
-  EXPECT_GT(Metric(r, "regrasp.rate_x_rad_per_s"), 0.05);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_GE(testing::Metric(r, "rotation.cumulative_x_rad"), 2 * M_PI);
+  EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), 10.0);
+  EXPECT_GT(testing::Metric(r, "regrasp.rate_x_rad_per_s"), 0.05);
 }
 
 // Fig. 5 end to end: human handover -> approach -> contact -> grasp -> release -> hold ->
 // small-scale manipulation -> regrasp -> large-scale manipulation -> end, in one run
 TEST(GaitAcceptance, StatechartFromTheHandoverToTheEnd) {
   const std::string dir = testing::FreshDir("run");
-  const auto r = RunPaper("statechart_sphere", dir);
+  const auto r = testing::RunPaper("statechart_sphere", dir);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
-  EXPECT_EQ(Metric(r, "released"), 1.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(testing::Metric(r, "released"), 1.0);
   std::string cycle = " S2 S1 S3 S1 S4 S1 S5 S1";
   EXPECT_EQ(r.state_sequence, "S1" + cycle + cycle + cycle);
-  EXPECT_NEAR(Metric(r, "rotation.cumulative_x_rad"), 12 * 0.1745, 0.1);
+  EXPECT_NEAR(testing::Metric(r, "rotation.cumulative_x_rad"), 12 * 0.1745, 0.1);
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
   const auto& phase = t.Column("task/phase");
   const auto& holding = t.Column("human/holding");
@@ -163,9 +136,9 @@ TEST(GaitAcceptance, StatechartFromTheHandoverToTheEnd) {
 // true force comes back to the desired one, and the regrasp period afterwards completes
 TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
   const std::string dir = testing::FreshDir("run");
-  const auto r = RunPaper("contingency_knock_finger", dir);
+  const auto r = testing::RunPaper("contingency_knock_finger", dir);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
   const auto& time = t.time();

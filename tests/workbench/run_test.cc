@@ -15,24 +15,17 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-double Metric(const app::RunResult& r, const std::string& key) {
-  for (const auto& [k, v] : r.metrics)
-    if (k == key) return v;
-  ADD_FAILURE() << "no metric " << key;
-  return NAN;
-}
-
 class HoldTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HoldTest, HandTakesTheObjectAndHoldsItAfterRelease) {
   const auto s = testing::LoadWith(testing::Source("scenarios/paper/" + GetParam() + ".yaml"));
   const auto r = testing::RunQuiet(s, testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(Metric(r, "released"), 1.0) << "the controller never reported a stable grasp";
-  EXPECT_EQ(Metric(r, "dropped"), 0.0);
-  EXPECT_LT(Metric(r, "max_displacement_after_release_m"), 0.01);
+  EXPECT_EQ(testing::Metric(r, "released"), 1.0) << "the controller never reported a stable grasp";
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_LT(testing::Metric(r, "max_displacement_after_release_m"), 0.01);
   // held for at least 5 s after the release
-  EXPECT_GE(Metric(r, "duration_s") - Metric(r, "release_time_s"), 5.0 - 1e-6);
+  EXPECT_GE(testing::Metric(r, "duration_s") - testing::Metric(r, "release_time_s"), 5.0 - 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperObjects, HoldTest, ::testing::Values("hold_sphere", "hold_cylinder"));
@@ -70,29 +63,10 @@ TEST(Metrics, FromTheTraceFileEqualTheOnesComputedDuringTheRun) {
   EXPECT_EQ(m.Numbers(), r.metrics);
 }
 
-// The golden trace is tests/workbench/golden/hold_sphere.csv. Regenerate it deliberately, and
-// say why in the commit, with:
-//   INHAND_UPDATE_GOLDEN=1 ctest --preset default -R Snapshot
-// Tolerances: the same binary on the same machine reproduces the trace exactly; the
-// tolerances absorb floating-point differences between compilers and CPUs (positions 0.5 mm,
-// forces 0.05 N, joints 5 mrad) while still catching any change in behaviour.
+// The golden trace is tests/workbench/golden/hold_sphere.csv; tolerances and how to
+// regenerate it: testing::ExpectTraceMatchesGolden.
 TEST(Snapshot, HoldSphereTraceMatchesTheGolden) {
-  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                                   {"outputs.trace_decimation=25"});
-  const std::string dir = testing::FreshDir("snap");
-  ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
-  const std::string golden = std::string(INHAND_GOLDEN_DIR) + "/hold_sphere.csv";
-  if (std::getenv("INHAND_UPDATE_GOLDEN")) {
-    fs::copy_file(dir + "/trace.csv", golden, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "golden trace rewritten: " << golden;
-  }
-  const auto tol = ParseTolerances(
-      "obj/*=5e-4,finger/*=0.05,joint/*=5e-3,obj/true/quat/*=5e-3,obj/true/rel_rot/*=5e-3,"
-      "obj/true/cum_rot/*=5e-3,obj/true/vel/*=5e-3,obj/true/angvel/*=0.05,"
-      "finger/T/point/*=5e-4,finger/F/point/*=5e-4,finger/M/point/*=5e-4,finger/R/point/*=5e-4");
-  const auto r =
-      DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden), tol, 1e-9);
-  EXPECT_TRUE(r.equal) << r.summary << "\n  " << (r.notes.empty() ? "" : r.notes.front());
+  testing::ExpectTraceMatchesGolden("hold_sphere");
 }
 
 TEST(FailedRun, DivergenceStopsWithAMessageKeepsThePartialTraceAndNothingLooksComplete) {
