@@ -140,7 +140,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
       }
     }
   }
-  if (cum_ >= 0) {
+  if (cum_ >= 0 && !dropped_) {  // a dropped object rolling on the floor is no manipulation
     cum_final_ = Vec3(r[cum_], r[cum_ + 1], r[cum_ + 2]);
     cum_max_abs_ = cum_max_abs_.cwiseMax(cum_final_.cwiseAbs());
   }

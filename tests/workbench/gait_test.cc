@@ -66,10 +66,12 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForceOnceSettled) {
 }
 
 // The issue's target over the whole exploration, the switch from grip force included. Not met
-// yet (0.039 N measured on the pyramidal-cone physics): in the first second after the switch
-// the middle finger stick-slips every ~25 ms and each slip knocks the ring finger off for a
-// tick. With elliptic friction cones the same run gives 0.027 N, but Fig. 8 then misses its
-// final-error target; see the issue note. Enable when the chatter is gone.
+// yet (0.050 N measured on the pyramidal-cone physics): the force integrates down from the grip
+// force with a ~0.15 s time constant, and in the first second after the switch the middle
+// finger stick-slips every ~25 ms, each slip knocking the ring finger off for a tick. Scaling
+// the held depth by f_des/f at the switch gave 0.039 N but dropped the sphere in the noisy
+// large-scale run (seed 1); elliptic friction cones give 0.027 N but Fig. 8 then misses its
+// final-error target. See the issue note. Enable when the chatter is gone.
 TEST(GaitAcceptance, DISABLED_Fig9ExplorationForceRmsWithinTheIssueTarget) {
   const auto r = testing::RunPaper("fig9_ring_exploration", testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
