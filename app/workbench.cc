@@ -38,7 +38,7 @@ Vec3 RotationVector(const Eigen::Matrix3d& r) {
 // the columns of trace.csv (core/trace/COLUMNS.md), in one place
 struct TraceColumns {
   int pos, quat, vel, angvel, rel_rot, cum_rot, est_pos, est_quat, tgt_pos, tgt_quat, des_rot,
-      des_trans, active, state, phase, holding, other;
+      des_trans, active, motion_id, state, phase, holding, other;
   struct Finger {
     int contact, force, force_true, force_des, point, point_true, role, primitive;
   };
@@ -59,6 +59,7 @@ struct TraceColumns {
     des_rot = w.AddVec3("task/des_rot");
     des_trans = w.AddVec3("task/des_trans");
     active = w.Add("task/motion_active");
+    motion_id = w.Add("task/motion_id");
     state = w.Add("task/state");
     phase = w.Add("task/phase");
     for (inhand::Finger fi : kAllFingers) {
@@ -189,6 +190,7 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
     Eigen::Matrix3d r_prev = world.Truth().object.linear(), r_motion0 = r_prev;
     Vec3 cum = Vec3::Zero();
     bool was_active = false;
+    int last_motion_id = 0;
     double next_frame = 0.0;
     for (long tick = 0; tick <= ticks; ++tick) {
       const sim::GroundTruth truth = world.Truth();
@@ -206,8 +208,9 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
 
       // ground-truth rotations: since the motion started, and accumulated since t = 0
       const Eigen::Matrix3d r = truth.object.linear();
-      if (cmd.motion_active && !was_active) r_motion0 = r;
+      if (cmd.motion_active && (!was_active || cmd.motion_id != last_motion_id)) r_motion0 = r;
       was_active = cmd.motion_active;
+      last_motion_id = cmd.motion_id;
       cum += RotationVector(r * r_prev.transpose());
       r_prev = r;
 
@@ -228,6 +231,7 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
         w.SetVec3(c.des_rot, cmd.motion_rotation);
         w.SetVec3(c.des_trans, cmd.motion_translation);
         w.Set(c.active, cmd.motion_active);
+        w.Set(c.motion_id, cmd.motion_id);
         w.Set(c.state, cmd.task_state);
         w.Set(c.phase, cmd.task_phase);
         for (int i = 0; i < kNumFingers; ++i) {

@@ -74,6 +74,9 @@ struct ControlCommand {
   // desired object motion relative to the pose at the start of the current manipulation,
   // expressed in the palm frame: rotation vector [rad] and translation [m]
   bool motion_active = false;
+  // changes whenever a new desired motion starts (a new task), so that the reference pose of
+  // motion_rotation / motion_translation is taken again even between back-to-back motions
+  int motion_id = 0;
   Vec3 motion_rotation = Vec3::Zero();
   Vec3 motion_translation = Vec3::Zero();
   // the target object pose O' the controller steers to this tick (palm frame, its own estimate)

@@ -135,6 +135,7 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
   }
   const TaskSpec& s = config_.tasks[task_index_];
   motion_base_rotation_ = motion_base_translation_ = Vec3::Zero();
+  ++motion_id_;
   phase_ = s.kind == TaskSpec::Kind::kHold ? kPhaseHold : kPhaseTask;
   switch (s.kind) {
     case TaskSpec::Kind::kHold:
@@ -427,6 +428,7 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     cmd.motion_rotation = motion_base_rotation_;
     cmd.motion_translation = motion_base_translation_;
   }
+  cmd.motion_id = motion_id_;
   cmd.target_valid = target.active;
   cmd.target = target.target;
   return cmd;

@@ -124,6 +124,7 @@ class ManipulationController final : public Controller {
   std::unique_ptr<ObjectCompositeManipulation> object_;
   Pose reference_ = Pose::Identity();  // the set pose the object is held at
   Vec3 motion_base_rotation_ = Vec3::Zero(), motion_base_translation_ = Vec3::Zero();
+  int motion_id_ = 0;  // counts task starts (ControlCommand::motion_id)
   // vision
   Pose pose_ = Pose::Identity();
   bool has_pose_ = false;

@@ -25,6 +25,7 @@ MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& columns, 
   des_rot_ = Col("task/des_rot/x");
   des_trans_ = Col("task/des_trans/x");
   active_ = Col("task/motion_active");
+  motion_id_ = Col("task/motion_id");
   holding_ = Col("human/holding");
   state_ = Col("task/state");
   cum_ = Col("obj/true/cum_rot/x");
@@ -77,7 +78,9 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
 
   // tracking of the desired object motion, from the true pose
   const bool active = active_ >= 0 && r[active_] > 0.5;
-  if (active && !was_active_) motion_start_pos_ = pos;
+  const double motion_id = motion_id_ >= 0 ? r[motion_id_] : 0.0;
+  if (active && (!was_active_ || motion_id != last_motion_id_)) motion_start_pos_ = pos;
+  last_motion_id_ = motion_id;
   if (active && rel_ >= 0 && des_rot_ >= 0 && !dropped_) {
     const Vec3 des(r[des_rot_], r[des_rot_ + 1], r[des_rot_ + 2]);
     const Vec3 act(r[rel_], r[rel_ + 1], r[rel_ + 2]);

@@ -33,7 +33,7 @@ class MetricsAccumulator {
   std::vector<std::string> columns_;
   // column indices
   int t_ = 0, pos_ = -1, quat_ = -1, rel_ = -1, des_rot_ = -1, des_trans_ = -1, active_ = -1,
-      holding_ = -1, state_ = -1, cum_ = -1, other_ = -1;
+      motion_id_ = -1, holding_ = -1, state_ = -1, cum_ = -1, other_ = -1;
   std::array<int, kNumFingers> force_true_{}, force_des_{}, role_{}, point_true_{};
 
   // state
@@ -45,6 +45,7 @@ class MetricsAccumulator {
   double max_disp_ = 0;
   // orientation / position tracking while a motion is active
   bool was_active_ = false;
+  double last_motion_id_ = 0;
   Vec3 motion_start_pos_ = Vec3::Zero();
   double rot_sq_ = 0, rot_max_ = 0, rot_final_ = 0, pos_sq_ = 0, pos_max_ = 0, pos_final_ = 0;
   size_t active_rows_ = 0;
