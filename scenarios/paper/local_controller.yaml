@@ -18,7 +18,7 @@ controller:
   position:
     max_step_rotation: 0.004     # rad per cycle
     max_step_translation: 0.0005 # m per cycle
-    rotation_gain: 0.02          # share of the orientation error corrected per cycle
+    rotation_gain: 0.08          # share of the orientation error corrected per cycle
     translation_gain: 0.03
     resultant_p: 100             # N/m: position error -> desired resultant force
     resultant_i: 1000            # N/(m s)
