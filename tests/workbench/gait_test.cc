@@ -66,7 +66,7 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForceOnceSettled) {
 }
 
 // The target over the whole exploration, the switch from grip force included. Not met
-// yet (0.050 N measured on the pyramidal-cone physics): the force integrates down from the grip
+// yet (0.055 N measured on the pyramidal-cone physics): the force integrates down from the grip
 // force with a ~0.15 s time constant, and in the first second after the switch the middle
 // finger stick-slips every ~25 ms, each slip knocking the ring finger off for a tick. Scaling
 // the held depth by f_des/f at the switch gave 0.039 N but dropped the sphere in the noisy
