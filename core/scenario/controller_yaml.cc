@@ -6,23 +6,9 @@
 namespace inhand::scenario {
 namespace {
 
-JointVector ReadJointMap(const Reader& r, const std::string& key, const JointVector& fallback) {
-  JointVector q = fallback;
-  const Reader m = r.MapOr(key);
-  for (Finger f : kAllFingers) {
-    const std::string k(1, Letter(f));
-    const auto d = fallback.segment<kJointsPerFinger>(Index(f) * kJointsPerFinger);
-    const auto v = m.Doubles(k, {d[0], d[1], d[2], d[3]}, Range::Closed(-3.2, 3.2));
-    if (v.size() != kJointsPerFinger) m.FailAt(k, "must have 4 joint angles");
-    for (int j = 0; j < kJointsPerFinger; ++j) q[Index(f) * kJointsPerFinger + j] = v[j];
-  }
-  m.Finish();
-  return q;
-}
-
 std::unique_ptr<Controller> BuildJointGrasp(const Reader& r, const HandModel& model) {
   JointGraspConfig c;
-  c.q_close = ReadJointMap(r, "q_close", c.q_close);
+  c.q_close = r.JointMap("q_close", c.q_close);
   c.close_speed = r.Double("close_speed", c.close_speed, Range::OpenClosed(0, 20));
   c.grip_force = r.Double("grip_force", c.grip_force, Range::OpenClosed(0, 50));
   c.force_gain = r.Double("force_gain", c.force_gain, Range::Closed(0, 100));
@@ -248,7 +234,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   if (g.Has("posture")) {
     CheckFingerKeys(g.MapOr("posture"));
     c.grasp.has_posture = true;
-    c.grasp.posture = ReadJointMap(g, "posture", JointVector::Zero());
+    c.grasp.posture = g.JointMap("posture", JointVector::Zero());
     c.grasp.posture = c.grasp.posture.cwiseMax(model.Lower()).cwiseMin(model.Upper());
   }
   g.Finish();

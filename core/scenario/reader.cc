@@ -293,6 +293,20 @@ std::vector<std::string> Reader::Strings(const std::string& key,
   return v;
 }
 
+JointVector Reader::JointMap(const std::string& key, const JointVector& fallback) const {
+  JointVector q = fallback;
+  const Reader m = MapOr(key);
+  for (Finger f : kAllFingers) {
+    const std::string k(1, Letter(f));
+    const auto d = fallback.segment<kJointsPerFinger>(Index(f) * kJointsPerFinger);
+    const auto v = m.Doubles(k, {d[0], d[1], d[2], d[3]}, Range::Closed(-3.2, 3.2));
+    if (v.size() != kJointsPerFinger) m.FailAt(k, "must have 4 joint angles");
+    for (int j = 0; j < kJointsPerFinger; ++j) q[Index(f) * kJointsPerFinger + j] = v[j];
+  }
+  m.Finish();
+  return q;
+}
+
 void Reader::Finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {

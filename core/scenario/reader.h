@@ -79,6 +79,8 @@ class Reader {
                               Range r = {}) const;
   std::vector<std::string> Strings(const std::string& key,
                                    const std::vector<std::string>& fallback) const;
+  // a mapping {T: [4 angles], F: ..., M: ..., R: ...} [rad]; absent fingers keep `fallback`
+  JointVector JointMap(const std::string& key, const JointVector& fallback) const;
 
   // error at this mapping or at one of its keys
   [[noreturn]] void Fail(const std::string& message) const;

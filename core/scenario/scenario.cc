@@ -176,14 +176,7 @@ void ReadPhysics(const Reader& r, PhysicsSpec* p) {
 
 void ReadHand(const Reader& r, HandSpec* h) {
   h->urdf = ResolveModelFile(r, "urdf", r.String("urdf", "hand/inhand_hand.urdf"));
-  const Reader q = r.MapOr("initial_q");
-  for (Finger f : kAllFingers) {
-    const std::string key(1, Letter(f));
-    const auto v = q.Doubles(key, {0.0, 0.0, 0.0, 0.0}, Range::Closed(-3.2, 3.2));
-    if (v.size() != kJointsPerFinger) q.FailAt(key, "must have 4 joint angles");
-    for (int j = 0; j < kJointsPerFinger; ++j) h->q_initial[Index(f) * kJointsPerFinger + j] = v[j];
-  }
-  q.Finish();
+  h->q_initial = r.JointMap("initial_q", JointVector::Zero());
   h->kp = r.Double("kp", h->kp, Range::OpenClosed(0, 1000));
   h->damping = r.Double("damping", h->damping, Range::Closed(0, 100));
   h->armature = r.Double("armature", h->armature, Range::Closed(0, 1));

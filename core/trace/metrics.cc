@@ -48,7 +48,6 @@ int MetricsAccumulator::Col(const std::string& name) const {
 void MetricsAccumulator::Add(const std::vector<double>& r) {
   const double t = r[t_];
   if (rows_ == 0) t_first_ = t;
-  const double dt = rows_ ? t - t_last_ : 0.0;
   t_last_ = t;
   ++rows_;
   const Vec3 pos = pos_ >= 0 ? Vec3(r[pos_], r[pos_ + 1], r[pos_ + 2]) : Vec3::Zero();
@@ -147,7 +146,6 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
     cum_final_ = Vec3(r[cum_], r[cum_ + 1], r[cum_ + 2]);
     cum_max_abs_ = cum_max_abs_.cwiseMax(cum_final_.cwiseAbs());
   }
-  (void)dt;
 }
 
 std::vector<std::pair<std::string, double>> MetricsAccumulator::Numbers() const {
