@@ -12,8 +12,10 @@ Vec3 Bounded(const Vec3& v, double bound) {
 
 }  // namespace
 
-void CompositeController::StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u) const {
-  const double depth = u.dot(s->x_cmd - tip);
+void CompositeController::StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u,
+                                     double f_des, double f) const {
+  double depth = u.dot(s->x_cmd - tip);
+  if (f_des > 0.0 && f > f_des) depth *= f_des / f;
   s->x_ref = tip;
   s->integral = std::clamp(depth, 0.0, config_.max_force_offset);
 }

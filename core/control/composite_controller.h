@@ -41,8 +41,11 @@ class CompositeController {
   explicit CompositeController(const CompositeConfig& config = {}) : config_(config) {}
 
   // bumpless start of a force-controlled law from the measured tip and the last command:
-  // x_ref at the tip, the integral holding the last command's depth along `u`
-  void StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u) const;
+  // x_ref at the tip, the integral holding the last command's depth along `u`. Where the new
+  // set-point is below the sensed force (a grip finger turning explorer), the depth is scaled
+  // by f_des / f, as a linear contact would need, instead of integrating the way down.
+  void StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u, double f_des = 0.0,
+                  double f = 0.0) const;
   // start of the position law: x_ref at the last command
   void StartPosition(FingerLawState* s, const Vec3& tip) const;
 

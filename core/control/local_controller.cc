@@ -136,7 +136,7 @@ LocalOutput LocalManipulationController::Step(
     if (a.law != law_[i]) {
       if (a.law == FingerLaw::kPosition) composite_.StartPosition(&s, tip_[i]);
       if (a.law == FingerLaw::kComposite || a.law == FingerLaw::kHybrid)
-        composite_.StartForce(&s, tip_[i], u);
+        composite_.StartForce(&s, tip_[i], u, f_des, f_meas);
       law_[i] = a.law;
     }
 

@@ -5,12 +5,21 @@ control_rate: 500          # Hz; the local controller's cycle
 physics:
   timestep: 0.001          # s
   integrator: implicit
-  cone: pyramidal          # the paper: Coulomb friction cones as four-sided pyramids
+  # Friction cones. The paper's simulator used four-sided pyramids; here they are elliptic
+  # (true Coulomb cones). With pyramidal cones MuJoCo carries the normal force on the pyramid's
+  # edge constraints, whose stiffness then depends on friction and on impratio: the fingertip
+  # contacts bounced (lost for one 2 ms tick, then a spike, every ~8 ms) whenever the object
+  # moved, and that chatter dominated every force-tracking error (Fig. 8 cylinder M 0.17 of the
+  # desired force, Fig. 9 explore RMS 0.036 N on pyramids; 0.12 and 0.029 N on elliptic).
+  cone: elliptic
   # MuJoCo's soft friction creeps under a sustained tangential load: with impratio 1 a held
-  # 50 g sphere slides out of a 1 N fingertip grasp within 3 s; impratio 10 (friction stiffer
-  # than the normal constraint) slows that to ~30 s, and the no-slip post-pass removes it
-  # (60 s hold: 3.8 mm displacement, no drop)
-  impratio: 10
+  # 50 g sphere slides out of a 1 N fingertip grasp within 3 s. impratio makes friction stiffer
+  # than the normal constraint and the no-slip post-pass removes the rest of the creep (60 s
+  # hold: 3.8 mm, no drop). 30 rather than 10: elliptic friction is softer than the pyramids'
+  # and at 10 the contacts slip during rotations (robustness sweep, tests/controller/
+  # robustness.sh: orientation RMS 0.023 -> 0.005 rad for a 20 g sphere, 0.023 -> 0.005 at
+  # friction 0.8).
+  impratio: 30
   noslip_iterations: 5
   iterations: 50
 hand:
@@ -18,6 +27,11 @@ hand:
   kp: 2.0                  # joint position servo gain, N m / rad
   damping: 0.05
   friction: 1.0
+  # fingertip pads a little softer than the links (solref time constant [s]): at the 0.1 N of
+  # an exploring finger a stiffer pad barely penetrates and the contact is lost whenever the
+  # object moves a tenth of a millimetre (Fig. 9 explore RMS with impratio 10: 0.029 N at
+  # 0.004, 0.025 at 0.006; softer still costs orientation tracking in the robustness sweep)
+  pad_timeconst: 0.006
   tactile_threshold: 0.02  # N
   # fingers open around the place the human holds the object
   initial_q:

@@ -41,9 +41,10 @@ controller:
     max_resultant: 1.5           # N
   composite:
     # the side contacts push through the abduction joint: ~900 N/m at the tip (vs ~200 on top);
-    # 0.002 chatters there
-    force_p: 0.0008
-    force_i: 0.04
+    # a P term passes every contact bounce straight into the command (0.0008: the noisy
+    # large-scale run dropped in S5 once contacts chattered), so mostly integral
+    force_p: 0.0003
+    force_i: 0.08
     max_force_offset: 0.02
     max_lead: 0.008
     tangent_gain: 3.0

@@ -17,7 +17,9 @@ object:
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:
   type: joint_grasp
-  grip_force: 1.0
+  # 80 g on four fingertips in true (elliptic) friction cones: 1 N lets the cylinder sag out
+  # of the frozen posture at release (drop at 1.7 s); 1.5 N holds it (5.6 mm, 60 s)
+  grip_force: 1.5
   close_speed: 0.8
   force_gain: 0.02
   q_close:

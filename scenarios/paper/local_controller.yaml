@@ -24,8 +24,10 @@ controller:
     resultant_i: 1000            # N/(m s)
     max_resultant: 1.5           # N
   composite:
-    force_p: 0.002
-    force_i: 0.04
+    # mostly integral: the P term turns contact bounces into command steps (0.002 / 0.04: the
+    # cylinder's M grip-force error 0.22 of desired; 0.0005 / 0.08: 0.12)
+    force_p: 0.0005
+    force_i: 0.08
     max_force_offset: 0.02
     max_lead: 0.008
     tangent_gain: 3.0

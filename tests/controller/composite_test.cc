@@ -91,5 +91,31 @@ TEST(CompositeController, PositionLawIsSpeedBounded) {
   EXPECT_NEAR(x.norm(), 0.0005, 1e-12);
 }
 
+// a grip finger (1 N on the spring wall) becoming an explorer at 0.1 N: starting the hybrid law
+// with the set-point scales the held depth, so the force is near 0.1 N within a few ticks
+// instead of integrating down over a time constant
+TEST(CompositeController, SwitchToASmallerForceScalesTheHeldDepth) {
+  const CompositeController law;
+  for (const bool scaled : {false, true}) {
+    SpringContact plant;
+    FingerLawState s;
+    s.x_cmd = Vec3(plant.wall + 1.0 / plant.k, plant.tip.y(), plant.tip.z());  // holding 1 N
+    plant.Step(s.x_cmd);
+    ASSERT_NEAR(plant.force, 1.0, 1e-9);
+    if (scaled) {
+      law.StartForce(&s, plant.tip, Vec3::UnitX(), 0.1, plant.force);
+    } else {
+      law.StartForce(&s, plant.tip, Vec3::UnitX());
+    }
+    for (int k = 0; k < 5; ++k)  // 10 ms
+      plant.Step(law.Hybrid(&s, plant.tip, plant.tip, Vec3::UnitX(), 0.1, plant.force, 0.002));
+    if (scaled) {
+      EXPECT_NEAR(plant.force, 0.1, 0.02);
+    } else {
+      EXPECT_GT(plant.force, 0.5);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace inhand

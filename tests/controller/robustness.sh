@@ -3,8 +3,9 @@
 # scenario over sphere radius, mass and friction; prints a markdown table from each run's
 # ground-truth metrics.json. A tool, not a ctest test (about 2 s per run).
 #
-#   tests/controller/robustness.sh [path/to/inhand] [runs-dir]
+#   tests/controller/robustness.sh [path/to/inhand] [runs-dir] [--set key=value ...]
 #
+# Further arguments go to every run (e.g. --set physics.cone=pyramidal to compare physics).
 # Friction: MuJoCo takes the larger of the two geoms' coefficients, so the object's friction
 # alone can only raise the contact's above the pads' 1.0; the runs set the pads' friction
 # (hand.friction) to the same value, which makes the pair's coefficient that value.
@@ -13,6 +14,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${1:-$root/build/default/app/inhand}"
 out="${2:-$root/runs/robustness}"
+extra=("${@:3}")
 scenario="$root/scenarios/paper/fig8_sphere_rotate_x.yaml"
 mkdir -p "$out"
 
@@ -20,7 +22,7 @@ row() {  # name radius mass friction
   local name=$1 r=$2 m=$3 mu=$4 dir="$out/$1"
   "$bin" run "$scenario" --out "$dir" -q --set outputs.figures=false \
     --set object.radius="$r" --set object.mass="$m" \
-    --set "object.friction=[$mu,0.005,0.0001]" --set hand.friction="$mu" >/dev/null 2>&1 ||
+    --set "object.friction=[$mu,0.005,0.0001]" --set hand.friction="$mu" "${extra[@]}" >/dev/null 2>&1 ||
     { echo "| $r | $m | $mu | run failed | | | |"; return; }
   python3 - "$dir/metrics.json" "$r" "$m" "$mu" <<'PY'
 import json, sys

@@ -46,6 +46,29 @@ TEST(Fig8, SphereRotatesWithNoisyVisionWithinTheTargets) {
         << f;
 }
 
+// The issue's further local scenarios, noise-free, on the same gains: the cylinder about its
+// axis, the sphere about y and z, and 3 mm translations along x, y and z.
+class LocalManipulation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LocalManipulation, MeetsTheNoiseFreeTargets) {
+  const auto r = testing::RunPaper(GetParam(), testing::FreshDir("run"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(testing::Metric(r, "released"), 1.0);
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_LE(testing::Metric(r, "orientation.rms_error_rad"), 0.02);
+  EXPECT_LE(testing::Metric(r, "orientation.final_error_rad"), 0.01);
+  // translations: the true position follows the desired one (the rotations report their drift
+  // in metrics.json without a target: the cylinder's is 1.7 mm)
+  if (GetParam() == "local_translate") EXPECT_LE(testing::Metric(r, "position.rms_drift_m"), 0.001);
+  for (const char* f : {"T", "F", "M", "R"})
+    EXPECT_LE(testing::Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2)
+        << f;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, LocalManipulation,
+                         ::testing::Values("fig8_cylinder_rotate_x", "local_rotate_y",
+                                           "local_rotate_z", "local_translate"));
+
 // Refresh after an intended change in behaviour:
 //   INHAND_UPDATE_GOLDEN=1 ctest --preset default -R Fig8Snapshot
 // Tolerances as for the hold snapshot (run_test.cc): the same binary on the same machine

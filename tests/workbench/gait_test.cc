@@ -41,12 +41,15 @@ TEST(GaitSnapshot, Fig10FingerGaitTraceMatchesTheGolden) {
   ExpectMatchesGolden("fig10_finger_gait");
 }
 
-// Fig. 9: the ring finger explores with 0.1 N while T, F, M hold the sphere with planned forces
-TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForceOnceSettled) {
+// Fig. 9: the ring finger explores with 0.1 N while T, F, M hold the sphere with planned forces.
+// The issue's target over the whole exploration, the switch down from the grip force included
+// (metrics.json, true contact force), and a tighter bound once the explorer has settled.
+TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForce) {
   const std::string dir = testing::FreshDir("run");
   const auto r = testing::RunPaper("fig9_ring_exploration", dir);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_LE(testing::Metric(r, "fingers.R.explore_force_rms_error_N"), 0.03);
   // from the true contact force, once the ring finger has been exploring for 1 s
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
   const auto& role = t.Column("finger/R/role");
@@ -62,20 +65,7 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForceOnceSettled) {
     ++n;
   }
   ASSERT_GT(n, 1000u);
-  EXPECT_LE(std::sqrt(sq / n), 0.03);
-}
-
-// The issue's target over the whole exploration, the switch from grip force included. Not met
-// yet (0.055 N measured on the pyramidal-cone physics): the force integrates down from the grip
-// force with a ~0.15 s time constant, and in the first second after the switch the middle
-// finger stick-slips every ~25 ms, each slip knocking the ring finger off for a tick. Scaling
-// the held depth by f_des/f at the switch gave 0.039 N but dropped the sphere in the noisy
-// large-scale run (seed 1); elliptic friction cones give 0.027 N but Fig. 8 then misses its
-// final-error target. See the issue note. Enable when the chatter is gone.
-TEST(GaitAcceptance, DISABLED_Fig9ExplorationForceRmsWithinTheIssueTarget) {
-  const auto r = testing::RunPaper("fig9_ring_exploration", testing::FreshDir("run"));
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_LE(testing::Metric(r, "fingers.R.explore_force_rms_error_N"), 0.03);
+  EXPECT_LE(std::sqrt(sq / n), 0.01);
 }
 
 // Fig. 10: one period of role switching, R, M, F, T exploring in turn, every change through S1
