@@ -172,6 +172,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
       est.Double("orientation_time", l.estimator.orientation_time, Range::Closed(0, 60));
   c.auto_replan = r.Bool("auto_replan", c.auto_replan);
   c.replan_delay = r.Double("replan_delay", c.replan_delay, Range::Closed(0, 10));
+  c.replan_retry = r.Double("replan_retry", c.replan_retry, Range::OpenClosed(0, 10));
 
   const Reader pos = r.MapOr("position");
   l.position.max_step_rotation =

@@ -34,6 +34,9 @@ void ManipulationController::Reset(const SensorFrame& first) {
     replanning_[i] = false;
     lost_since_[i] = -1.0;
     nominal_tip_[i] = last_contact_tip_[i] = p;
+    last_contact_object_[i] = Vec3::Zero();
+    replan_t_[i] = 0.0;
+    replan_tries_[i] = 0;
   }
   object_.reset();
   motion_base_rotation_ = motion_base_translation_ = Vec3::Zero();
@@ -306,26 +309,47 @@ void ManipulationController::StepCTask(const SensorFrame& frame) {
   if (finished && (!object_ || object_->Done())) NextTask(frame);
 }
 
+void ManipulationController::StartReapproach(const SensorFrame& frame, Finger f) {
+  const int i = Index(f);
+  const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+  // where the contact is now: the last one, carried by the object's estimated displacement
+  Vec3 goal = last_contact_tip_[i];
+  if (has_pose_) goal += pose_.translation() - last_contact_object_[i];
+  // along the last force direction; retries reach one overshoot further each
+  Vec3 dir = last_.finger[i].direction;
+  if (dir.isZero()) dir = goal - tip;
+  const double overshoot = config_.grasp.overshoot * (1 + replan_tries_[i]);
+  primitive_[i] = std::make_unique<FingerCompositeControl>(goal, dir, overshoot, -1.0, false,
+                                                           config_.convergence);
+  replanning_[i] = true;
+  replan_t_[i] = frame.t;
+  lost_since_[i] = -1.0;
+}
+
 void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     const auto* c = dynamic_cast<const FingerCompositeControl*>(primitive_[i].get());
-    if (!c || replanning_[i] || !c->touched()) continue;
+    if (!c) continue;
+    if (replanning_[i]) {
+      // no touch yet where the contact should be: the object is elsewhere; look again
+      if (!c->touched() && frame.t - replan_t_[i] >= config_.replan_retry && replan_tries_[i] < 3) {
+        ++replan_tries_[i];
+        StartReapproach(frame, f);
+      }
+      continue;
+    }
+    if (!c->touched()) continue;
     if (frame.tactile[i].in_contact) {
       lost_since_[i] = -1.0;
       last_contact_tip_[i] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
+      last_contact_object_[i] = pose_.translation();
       continue;
     }
     if (lost_since_[i] < 0) lost_since_[i] = frame.t;
     if (!config_.auto_replan || frame.t - lost_since_[i] < config_.replan_delay) continue;
-    // re-approach the last contact along the last force direction, then grip again
-    Vec3 dir = last_.finger[i].direction;
-    if (dir.isZero())
-      dir = last_contact_tip_[i] - model_->TipPosition(f, HandModel::Slice(frame.q, f));
-    primitive_[i] = std::make_unique<FingerCompositeControl>(
-        last_contact_tip_[i], dir, config_.grasp.overshoot, -1.0, false, config_.convergence);
-    replanning_[i] = true;
-    lost_since_[i] = -1.0;
+    replan_tries_[i] = 0;
+    StartReapproach(frame, f);
   }
 }
 

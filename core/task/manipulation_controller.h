@@ -73,6 +73,9 @@ struct ManipulationConfig {
   double explore_ramp = 0.0;       // grip -> exploration force ramp (FingerHybridControl) [s]
   bool auto_replan = true;
   double replan_delay = 0.06;  // contact lost this long: replan [s]
+  // a re-approach that has not touched after this long starts again from the latest pose
+  // estimate, reaching one overshoot further each time [s]
+  double replan_retry = 0.5;
   std::vector<TaskSpec> tasks;
 };
 
@@ -103,6 +106,8 @@ class ManipulationController final : public Controller {
   void StepCTask(const SensorFrame& frame);
   bool PTaskDone(const SensorFrame& frame, Finger f) const;
   void CheckLostContacts(const SensorFrame& frame);
+  // re-approach finger i's last contact, moved with the object since it was lost
+  void StartReapproach(const SensorFrame& frame, Finger f);
   std::unique_ptr<FingerPrimitive> Grip(bool manipulating) const;
   // grip fingers in `fingers` follow the object motion (or hold the set pose); others do not
   void SetManipulating(const std::array<bool, kNumFingers>& fingers);
@@ -121,6 +126,10 @@ class ManipulationController final : public Controller {
   std::array<bool, kNumFingers> replanning_{};
   std::array<double, kNumFingers> lost_since_{};
   std::array<Vec3, kNumFingers> nominal_tip_{}, last_contact_tip_{};
+  // the object position estimate when each finger last touched, the re-approach start, tries
+  std::array<Vec3, kNumFingers> last_contact_object_{};
+  std::array<double, kNumFingers> replan_t_{};
+  std::array<int, kNumFingers> replan_tries_{};
   std::unique_ptr<ObjectCompositeManipulation> object_;
   Pose reference_ = Pose::Identity();  // the set pose the object is held at
   Vec3 motion_base_rotation_ = Vec3::Zero(), motion_base_translation_ = Vec3::Zero();

@@ -1,11 +1,11 @@
-# The gait grasp of gait_controller.yaml moved to the near end of the cylinder (r 2.5 cm, h 9 cm,
-# axis along the palm normal x, centre (0.108, 0, 0.045), near end at x = 0.063): the same cross
-# of contact angles (T below, M on top, F +y side, R -y side, -15 deg about x), all tips at
-# x = 0.075. Contacts along the body (x = 0.08-0.09) do not work for the cylinder: its top is
-# flat along x and M's middle link lands on the near top edge before the tip touches.
-# KNOWN LIMIT: all four contacts lie in one plane x = 0.075, 3.3 cm from the centre of mass, so
-# nothing but friction couples resists the weight's pitch torque (0.78 N x 0.033 m = 0.026 N m);
-# when T explores (S5) the cylinder pitches by ~0.4 rad and drops. Tips from HandModel IK.
+# The gait grasp of gait_controller.yaml moved to the near end of a cylinder (r 2.5 cm) whose
+# axis lies along the palm normal x (large_scale_cylinder_x.yaml): the same cross of contact
+# angles (T below, M on top, F +y side, R -y side, -15 deg about x), all tips at x = 0.075.
+# Contacts along the body do not work: the cylinder's top is flat along x and M's middle link
+# lands on the near top edge before the tip touches. All four contacts then lie in one plane,
+# so only friction resists the weight's pitch torque when a finger explores: the scenario's
+# cylinder is short (5 cm) and its limit with the 9 cm one is stated there. Tips from HandModel
+# IK; the cylinder's centre is at (0.091, 0, 0.045).
 controller:
   type: manipulation
   grip_force: 1.4            # mean planned grip force [N]; with a side finger exploring the

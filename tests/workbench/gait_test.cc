@@ -79,15 +79,34 @@ TEST(GaitAcceptance, Fig10OnePeriodOfRoleSwitching) {
   EXPECT_NEAR(testing::Metric(r, "rotation.cumulative_x_rad"), 4 * 0.1745, 0.05);
 }
 
-// Large-scale rotation: repeated gait cycles turn the sphere by more than 2 pi about x
-TEST(GaitAcceptance, LargeScaleSphereTurnsMoreThanTwoPi) {
-  const auto r = testing::RunPaper("large_scale_sphere_x", testing::FreshDir("run"));
+// Large-scale rotation: repeated gait cycles turn the sphere by more than 2 pi about x and the
+// cylinder by more than pi about its axis (x), with and without 0.5 cm vision noise (seeded),
+// from the true pose
+struct LargeScaleCase {
+  const char* scenario;
+  double min_rotation;  // [rad]
+  double cycles;
+};
+
+class LargeScale : public ::testing::TestWithParam<LargeScaleCase> {};
+
+TEST_P(LargeScale, TurnsTheObjectFarBeyondTheWorkspace) {
+  const LargeScaleCase& c = GetParam();
+  const auto r = testing::RunPaper(c.scenario, testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
-  EXPECT_GE(testing::Metric(r, "rotation.cumulative_x_rad"), 2 * M_PI);
-  EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), 10.0);
+  EXPECT_GE(testing::Metric(r, "rotation.cumulative_x_rad"), c.min_rotation);
+  EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), c.cycles);
   EXPECT_GT(testing::Metric(r, "regrasp.rate_x_rad_per_s"), 0.05);
 }
+
+INSTANTIATE_TEST_SUITE_P(Paper, LargeScale,
+                         ::testing::Values(LargeScaleCase{"large_scale_sphere_x", 2 * M_PI, 10},
+                                           LargeScaleCase{"large_scale_sphere_x_noisy", 2 * M_PI,
+                                                          10},
+                                           LargeScaleCase{"large_scale_cylinder_x", M_PI, 5},
+                                           LargeScaleCase{"large_scale_cylinder_x_noisy", M_PI, 5}),
+                         [](const auto& info) { return std::string(info.param.scenario); });
 
 // Fig. 5 end to end: human handover -> approach -> contact -> grasp -> release -> hold ->
 // small-scale manipulation -> regrasp -> large-scale manipulation -> end, in one run
