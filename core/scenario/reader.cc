@@ -39,8 +39,12 @@ std::vector<std::string> Segments(const std::string& path) {
 
 ScenarioError::ScenarioError(const std::string& file, int line, const std::string& path,
                              const std::string& message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " +
-                         (path.empty() ? "" : path + ": ") + message),
+    // no line for a value from the command line ("--set k=v" names it) or for a node without
+    // a place in a file (a mapping that a --set created)
+    : std::runtime_error(file +
+                         (line > 0 && file.rfind("--set ", 0) != 0 ? ":" + std::to_string(line)
+                                                                   : std::string()) +
+                         ": " + (path.empty() ? "" : path + ": ") + message),
       file_(file),
       line_(line),
       path_(path) {}
@@ -72,6 +76,13 @@ std::string Sources::FileOf(const std::string& path) const {
       best = f;
       best_len = p.size();
     }
+  }
+  if (best_len > 0) return best;
+  // a mapping that only a --set created ("--set video.enabled=1" makes "video")
+  for (const auto& [p, f] : by_path) {
+    if (p.size() > path.size() && p.compare(0, path.size(), path) == 0 &&
+        (p[path.size()] == '.' || p[path.size()] == '['))
+      return f;
   }
   return best;
 }

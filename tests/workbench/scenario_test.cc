@@ -53,7 +53,7 @@ TEST(ScenarioValidation, MissingIncludeIsNamed) {
 }
 
 TEST(ScenarioValidation, MissingScenarioFile) {
-  EXPECT_THAT(ErrorOf("/nonexistent/x.yaml"), HasSubstr("/nonexistent/x.yaml:0: cannot open"));
+  EXPECT_THAT(ErrorOf("/nonexistent/x.yaml"), HasSubstr("/nonexistent/x.yaml: cannot open"));
 }
 
 TEST(ScenarioValidation, UnknownChoiceListsTheAllowedOnes) {
@@ -74,7 +74,9 @@ TEST(ScenarioValidation, ControllerBlockKeysAreChecked) {
 TEST(ScenarioValidation, BadOverrideNamesTheOverride) {
   const std::string f = testing::Data("include_child.yaml");
   EXPECT_EQ(ErrorOf(f, {"object.mass=-1"}),
-            "--set object.mass=-1:1: object.mass: must be (0, 10], got -1");
+            "--set object.mass=-1: object.mass: must be (0, 10], got -1");
+  // a mapping only the override made is blamed on the override, not on line 0 of the file
+  EXPECT_EQ(ErrorOf(f, {"video.enabled=false"}), "--set video.enabled=false: video: unknown key");
   EXPECT_THROW(scenario::ParseOverride("no_equals_sign"), std::invalid_argument);
 }
 
