@@ -41,10 +41,10 @@ ScenarioError::ScenarioError(const std::string& file, int line, const std::strin
                              const std::string& message)
     // no line for a value from the command line ("--set k=v" names it) or for a node without
     // a place in a file (a mapping that a --set created)
-    : std::runtime_error(file +
-                         (line > 0 && file.rfind("--set ", 0) != 0 ? ":" + std::to_string(line)
-                                                                   : std::string()) +
-                         ": " + (path.empty() ? "" : path + ": ") + message),
+    : std::runtime_error(
+          file +
+          (line > 0 && file.rfind("--set ", 0) != 0 ? ":" + std::to_string(line) : std::string()) +
+          ": " + (path.empty() ? "" : path + ": ") + message),
       file_(file),
       line_(line),
       path_(path) {}
