@@ -183,7 +183,7 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
            << "\" cone=\"" << p.cone << "\" impratio=\"" << p.impratio << "\" iterations=\""
            << p.iterations << "\" noslip_iterations=\"" << p.noslip_iterations << "\" gravity=\""
            << V(p.gravity) << "\"/>\n";
-  x.Line() << "<size njmax=\"2000\" nconmax=\"400\"/>\n";
+  x.Line() << "<size njmax=\"600\" nconmax=\"120\"/>\n";
   x.Line() << "<visual><global offwidth=\"" << std::max(s.outputs.width, 640) << "\" offheight=\""
            << std::max(s.outputs.height, 480)
            << "\"/><quality shadowsize=\"2048\"/><map znear=\"0.01\"/></visual>\n";
