@@ -34,8 +34,11 @@ TEST(Fig8, SphereRotatesAboutXAndBackWithinTheTargets) {
         << f;
 }
 
-TEST(Fig8, SphereRotatesWithNoisyVisionWithinTheTargets) {
-  const auto r = RunScenario("fig8_sphere_rotate_x_noisy");
+// 0.5 cm vision position noise (seeded), the sphere and the cylinder
+class Fig8Noisy : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Fig8Noisy, RotatesWithinTheNoisyTargets) {
+  const auto r = RunScenario(GetParam());
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(testing::Metric(r, "released"), 1.0);
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
@@ -45,6 +48,10 @@ TEST(Fig8, SphereRotatesWithNoisyVisionWithinTheTargets) {
     EXPECT_LE(testing::Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2)
         << f;
 }
+
+INSTANTIATE_TEST_SUITE_P(Paper, Fig8Noisy,
+                         ::testing::Values("fig8_sphere_rotate_x_noisy",
+                                           "fig8_cylinder_rotate_x_noisy"));
 
 // The further local scenarios, noise-free, on the same gains: the cylinder about its
 // axis, the sphere about y and z, and 3 mm translations along x, y and z.
