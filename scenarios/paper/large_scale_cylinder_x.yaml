@@ -7,12 +7,12 @@
 # at x = 0.066. With the end face 3 mm nearer (centre 0.088) a finger link touches its rim as
 # the fingers slide back, pushes the cylinder sideways and 3 of 5 noisy seeds drop.
 # Acceptance (ground truth): cumulative rotation about x >= pi, no drop.
-# KNOWN LIMIT, the Fig. 8 cylinder itself (9 cm, 80 g: --set object.height=0.09
-# object.mass=0.08 "object.position=[0.108,0,0.045]"): its centre of mass lies 3.3 cm beyond
-# the contact plane, and with one finger exploring the three others cannot hold the weight's
-# pitch torque (0.026 N m) by friction for long: it pitches by up to 38 deg in later cycles and
-# drops in the third (at 20 s; with min_force 1.0 it survives 5 cycles, 3.4 rad, but 0.9 and
-# 1.2 drop, so that is no margin).
+# KNOWN LIMIT, the Fig. 8 cylinder itself (9 cm, 80 g): its centre of mass lies 3.6 cm beyond
+# the contact plane, and with one finger exploring the other three hold the weight's pitch
+# torque (0.028 N m) by friction alone. Noise-free it turns 3.46 rad in 5 cycles with
+#   --set object.height=0.09 object.mass=0.08 "object.position=[0.111,0,0.045]"
+#         controller.min_force=1.0   (or 1.2; 0.6 and 1.5 drop in the first cycle)
+# but with 0.5 cm vision noise 7 of 8 runs (seeds 1-4, min_force 1.0 and 1.2) drop.
 include: [../common/hand.yaml, gait_cylinder_controller.yaml]
 name: large_scale_cylinder_x
 description: repeated regrasp cycles rotate the cylinder by more than pi about its axis (x)
