@@ -183,5 +183,22 @@ TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
   EXPECT_LT(std::sqrt(sq / n), 0.25);
 }
 
+// Contingency, harder: a longer push carries the sphere ~3 cm, so F's first re-approach misses;
+// the re-approach retries from the newest estimate and the hand recovers. Without retries
+// (replan_retry 10 s: no retry before the sphere has fallen) the same push ends with the sphere on
+// the floor.
+TEST(GaitAcceptance, ReapproachRetriesUntilItFindsTheObjectAgain) {
+  const auto r = testing::RunPaper("contingency_push_far", testing::FreshDir("run"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
+  EXPECT_GT(testing::Metric(r, "max_displacement_after_release_m"), 0.02);  // it was pushed far
+
+  const auto no_retry = testing::RunPaper("contingency_push_far", testing::FreshDir("run"),
+                                          {"controller.replan_retry=10"});
+  ASSERT_TRUE(no_retry.ok) << no_retry.error;
+  EXPECT_EQ(testing::Metric(no_retry, "dropped"), 1.0);
+}
+
 }  // namespace
 }  // namespace inhand
