@@ -7,6 +7,8 @@ namespace inhand {
 namespace {
 
 constexpr std::array<bool, kNumFingers> kAll = {true, true, true, true};
+// a lost finger looks for the object again at most this often before it waits where it is
+constexpr int kMaxReapproachRetries = 3;
 
 }  // namespace
 
@@ -35,6 +37,7 @@ void ManipulationController::Reset(const SensorFrame& first) {
     lost_since_[i] = -1.0;
     nominal_tip_[i] = last_contact_tip_[i] = p;
     last_contact_object_[i] = Vec3::Zero();
+    last_contact_has_pose_[i] = false;
     replan_t_[i] = 0.0;
     replan_tries_[i] = 0;
   }
@@ -314,7 +317,7 @@ void ManipulationController::StartReapproach(const SensorFrame& frame, Finger f)
   const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
   // where the contact is now: the last one, carried by the object's estimated displacement
   Vec3 goal = last_contact_tip_[i];
-  if (has_pose_) goal += pose_.translation() - last_contact_object_[i];
+  if (has_pose_ && last_contact_has_pose_[i]) goal += pose_.translation() - last_contact_object_[i];
   // along the last force direction; retries reach one overshoot further each
   Vec3 dir = last_.finger[i].direction;
   if (dir.isZero()) dir = goal - tip;
@@ -333,7 +336,8 @@ void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
     if (!c) continue;
     if (replanning_[i]) {
       // no touch yet where the contact should be: the object is elsewhere; look again
-      if (!c->touched() && frame.t - replan_t_[i] >= config_.replan_retry && replan_tries_[i] < 3) {
+      if (!c->touched() && frame.t - replan_t_[i] >= config_.replan_retry &&
+          replan_tries_[i] < kMaxReapproachRetries) {
         ++replan_tries_[i];
         StartReapproach(frame, f);
       }
@@ -344,6 +348,7 @@ void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
       lost_since_[i] = -1.0;
       last_contact_tip_[i] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
       last_contact_object_[i] = pose_.translation();
+      last_contact_has_pose_[i] = has_pose_;
       continue;
     }
     if (lost_since_[i] < 0) lost_since_[i] = frame.t;

@@ -106,7 +106,7 @@ class ManipulationController final : public Controller {
   void StepCTask(const SensorFrame& frame);
   bool PTaskDone(const SensorFrame& frame, Finger f) const;
   void CheckLostContacts(const SensorFrame& frame);
-  // re-approach finger i's last contact, moved with the object since it was lost
+  // re-approach finger f's last contact, moved with the object since it was lost
   void StartReapproach(const SensorFrame& frame, Finger f);
   std::unique_ptr<FingerPrimitive> Grip(bool manipulating) const;
   // grip fingers in `fingers` follow the object motion (or hold the set pose); others do not
@@ -128,6 +128,7 @@ class ManipulationController final : public Controller {
   std::array<Vec3, kNumFingers> nominal_tip_{}, last_contact_tip_{};
   // the object position estimate when each finger last touched, the re-approach start, tries
   std::array<Vec3, kNumFingers> last_contact_object_{};
+  std::array<bool, kNumFingers> last_contact_has_pose_{};
   std::array<double, kNumFingers> replan_t_{};
   std::array<int, kNumFingers> replan_tries_{};
   std::unique_ptr<ObjectCompositeManipulation> object_;
