@@ -9,8 +9,9 @@ physics:
   # (true Coulomb cones). With pyramidal cones MuJoCo carries the normal force on the pyramid's
   # edge constraints, whose stiffness then depends on friction and on impratio: the fingertip
   # contacts bounced (lost for one 2 ms tick, then a spike, every ~8 ms) whenever the object
-  # moved, and that chatter dominated every force-tracking error (Fig. 8 cylinder M 0.17 of the
-  # desired force, Fig. 9 explore RMS 0.036 N on pyramids; 0.12 and 0.029 N on elliptic).
+  # moved, and that chatter dominated every force-tracking error (Fig. 8 cylinder, worst finger
+  # 0.17 of the desired force, Fig. 9 explore RMS 0.036 N on pyramids; 0.125 and 0.029 N on
+  # elliptic cones).
   cone: elliptic
   # MuJoCo's soft friction creeps under a sustained tangential load: with impratio 1 a held
   # 50 g sphere slides out of a 1 N fingertip grasp within 3 s. impratio makes friction stiffer
