@@ -88,6 +88,25 @@ Figure Stacked(std::string title, std::vector<Axes> axes, double row_height) {
 
 using Builder = std::string (*)(const TraceTable&, Figure*);  // returns "" or why skipped
 
+// a rotation-vector component plotted against a cumulative desired angle: the vector's angle
+// lives in (-pi, pi], so turning past pi flips it to -pi. Steps larger than pi between rows are
+// such flips and are taken out; `motion` (may be null) restarts the count where it changes.
+std::vector<double> Unwrapped(const std::vector<double>& v, const std::vector<double>* motion) {
+  std::vector<double> out(v.size());
+  double offset = 0.0;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i > 0 && motion && (*motion)[i] != (*motion)[i - 1]) {
+      offset = 0.0;
+    } else if (i > 0) {
+      const double step = v[i] - v[i - 1];
+      if (step > M_PI) offset -= 2 * M_PI;
+      if (step < -M_PI) offset += 2 * M_PI;
+    }
+    out[i] = v[i] + offset;
+  }
+  return out;
+}
+
 std::string Fig8aRotation(const TraceTable& t, Figure* fig) {
   std::vector<std::string> need;
   for (char a : kAxisName) {
@@ -119,8 +138,12 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig) {
   for (Phase& ph : ax.phases) ph.color = kGrey;
   ax.series.push_back(
       Line(t, std::string("task/des_rot/") + a, "desired", kBlack, kRadToDeg, true));
-  ax.series.push_back(Line(t, std::string("obj/true/rel_rot/") + a, "actual (true)",
-                           plot::PaletteColor(0), kRadToDeg));
+  const std::vector<double>* motion =
+      t.Has("task/motion_id") ? &t.Column("task/motion_id") : nullptr;
+  ax.series.push_back(
+      Series{"actual (true)", t.time(),
+             Scaled(Unwrapped(t.Column(std::string("obj/true/rel_rot/") + a), motion), kRadToDeg),
+             plot::PaletteColor(0), 1.5, false});
   *fig = Stacked("Fig. 8a: object rotation", {ax}, 360.0);
   return "";
 }

@@ -141,6 +141,34 @@ TEST(Figures, SyntheticTraceGivesEveryFigure) {
   EXPECT_EQ(set.figures[2].figure.axes[0].title, "finger F");
 }
 
+// large-scale rotation: the true rotation vector flips from +pi to -pi as the object turns past
+// half a revolution; the plotted actual rotation follows the cumulative desired one instead
+TEST(Figures, Fig8aUnwrapsTheActualRotationPastHalfATurn) {
+  const int n = 701;
+  std::vector<double> t(n), des(n), rel(n), zero(n, 0.0), one(n, 1.0);
+  for (int i = 0; i < n; ++i) {
+    t[i] = 0.01 * i;
+    des[i] = 0.01 * i;                          // 0 .. 7 rad about x
+    rel[i] = std::remainder(des[i], 2 * M_PI);  // what a rotation vector holds
+  }
+  TraceTable tr;
+  tr.AddColumn("time", t);
+  tr.AddColumn("task/motion_active", one);
+  tr.AddColumn("task/motion_id", one);
+  for (const char* a : {"x", "y", "z"}) {
+    const bool x = std::string(a) == "x";
+    tr.AddColumn(std::string("task/des_rot/") + a, x ? des : zero);
+    tr.AddColumn(std::string("obj/true/rel_rot/") + a, x ? rel : zero);
+  }
+  const FigureSet set = BuildPaperFigures(tr);
+  ASSERT_FALSE(set.figures.empty());
+  ASSERT_EQ(set.figures[0].name, "fig8a_rotation");
+  const auto& series = set.figures[0].figure.axes[0].series;
+  ASSERT_EQ(series.size(), 2u);
+  const std::vector<double>& actual = series[1].y;
+  for (int i = 0; i < n; ++i) ASSERT_NEAR(actual[i], des[i] * 180.0 / M_PI, 1e-6) << i;
+}
+
 TEST(Figures, SkipsWhatTheTraceDoesNotSupport) {
   TraceTable tr = WithColumn(SyntheticTrace(), "task/motion_active", 0.0);
   tr = WithColumn(tr, "task/state", 0.0);
