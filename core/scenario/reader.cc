@@ -173,10 +173,12 @@ std::vector<Reader> Reader::MapList(const std::string& key) const {
   return out;
 }
 
-static bool ParseDouble(const YAML::Node& n, double* out) {
+// a scalar node as T; false (out untouched) for a non-scalar or an unconvertible one
+template <typename T>
+static bool ParseScalar(const YAML::Node& n, T* out) {
   if (!n.IsScalar()) return false;
   try {
-    *out = n.as<double>();
+    *out = n.as<T>();
     return true;
   } catch (const YAML::Exception&) {
     return false;
@@ -187,7 +189,7 @@ double Reader::Double(const std::string& key, double fallback, Range r) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   double v = fallback;
-  if (got && !ParseDouble(n, &v)) FailAt(key, "must be a number, got '" + YAML::Dump(n) + "'");
+  if (got && !ParseScalar(n, &v)) FailAt(key, "must be a number, got '" + YAML::Dump(n) + "'");
   if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + FormatNumber(v));
   Record(key, v);
   return v;
@@ -202,15 +204,8 @@ int Reader::Int(const std::string& key, int fallback, Range r) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   int v = fallback;
-  if (got) {
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      FailAt(key, "must be an integer, got '" + YAML::Dump(n) + "'");
-    }
-    if (!r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + std::to_string(v));
-  }
+  if (got && !ParseScalar(n, &v)) FailAt(key, "must be an integer, got '" + YAML::Dump(n) + "'");
+  if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + std::to_string(v));
   Record(key, v);
   return v;
 }
@@ -219,14 +214,7 @@ bool Reader::Bool(const std::string& key, bool fallback) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   bool v = fallback;
-  if (got) {
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-      v = n.as<bool>();
-    } catch (const YAML::Exception&) {
-      FailAt(key, "must be true or false, got '" + YAML::Dump(n) + "'");
-    }
-  }
+  if (got && !ParseScalar(n, &v)) FailAt(key, "must be true or false, got '" + YAML::Dump(n) + "'");
   Record(key, v);
   return v;
 }
@@ -268,7 +256,7 @@ std::vector<double> Reader::Doubles(const std::string& key, const std::vector<do
     v.clear();
     for (size_t i = 0; i < n.size(); ++i) {
       double x = 0;
-      if (!ParseDouble(n[i], &x))
+      if (!ParseScalar(n[i], &x))
         FailAt(key, "element " + std::to_string(i) + " must be a number, got '" + YAML::Dump(n[i]) +
                         "'");
       if (!r.Contains(x))
