@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The layering as a test (ARCHITECTURE.md "Boundaries that matter"): Debian installs the MuJoCo,
+# GL, EGL, OpenCV and cairo headers system-wide, so a stray include still compiles and only a
+# call fails at link. This test makes the boundary a fact:
+#   - under core/, only core/sim/ includes MuJoCo; nothing under core/ includes GL, EGL, GLFW,
+#     OpenCV or cairo; yaml-cpp only in core/scenario/;
+#   - the controller side (core/common, core/model, core/control, core/task, core/trace) never
+#     includes core/scenario, core/sim, render/ or app/.
+set -u
+src="${1:?usage: check_boundaries.sh SOURCE_DIR [--self-test]}"
+if [ "${2:-}" = "--self-test" ]; then
+  # the check itself can fail: a planted MuJoCo include in the controller must be reported
+  tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+  cp -r "$src/core" "$tmp/"
+  echo '#include <mujoco/mujoco.h>' >>"$tmp/core/control/pose_estimator.h"
+  if "$0" "$tmp" 2>/dev/null; then echo "self-test: a planted violation passed" >&2; exit 1; fi
+  echo "boundaries self-test: ok"; exit 0
+fi
+cd "$src" || exit 2
+status=0
+report() {  # report TITLE LINES
+  [ -z "$2" ] && return
+  printf 'boundary violated: %s\n%s\n' "$1" "$2" >&2
+  status=1
+}
+inc='^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]'
+report "MuJoCo outside core/sim" \
+  "$(grep -rnE "$inc"'mujoco/' core | grep -v '^core/sim/')"
+report "GL/EGL/GLFW/OpenCV/cairo under core/" \
+  "$(grep -rnE "$inc"'(EGL/|GL/|GLFW/|opencv2/|cairo)' core)"
+report "yaml-cpp outside core/scenario" \
+  "$(grep -rnE "$inc"'yaml-cpp/' core | grep -v '^core/scenario/')"
+report "the controller side includes the scenario, simulation, render or app layer" \
+  "$(grep -rnE "$inc"'(core/scenario/|core/sim/|render/|app/)' \
+     core/common core/model core/control core/task core/trace)"
+[ $status -eq 0 ] && echo "boundaries: ok"
+exit $status
