@@ -248,6 +248,12 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
 }  // namespace
 
 std::unique_ptr<Controller> BuildController(const Reader& block, const HandModel& model) {
+  // the block a run cannot do without: an empty, truncated or include-only file has none
+  if (!block.Has("type"))
+    block.FailAt("type",
+                 "missing: a scenario needs a controller block with a type (joint_grasp or "
+                 "manipulation); a file meant to be included, like scenarios/common/hand.yaml, "
+                 "is not a scenario by itself");
   const std::string type = block.Choice("type", "joint_grasp", {"joint_grasp", "manipulation"});
   if (type == "manipulation") return BuildManipulation(block, model);
   return BuildJointGrasp(block, model);

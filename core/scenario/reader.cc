@@ -35,6 +35,14 @@ std::vector<std::string> Segments(const std::string& path) {
   return out;
 }
 
+// a value as it appears in a message: at most one line of it
+std::string Shown(const YAML::Node& n) {
+  std::string s = YAML::Dump(n);
+  for (char& c : s)
+    if (c == '\n') c = ' ';
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(const std::string& file, int line, const std::string& path,
@@ -47,7 +55,8 @@ ScenarioError::ScenarioError(const std::string& file, int line, const std::strin
           ": " + (path.empty() ? "" : path + ": ") + message),
       file_(file),
       line_(line),
-      path_(path) {}
+      path_(path),
+      message_(message) {}
 
 bool Range::Contains(double v) const {
   if (!std::isfinite(v)) return false;
@@ -57,7 +66,7 @@ bool Range::Contains(double v) const {
 }
 
 std::string Range::Describe() const {
-  const bool has_lo = lo > -1e299, has_hi = hi < 1e299;
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
     return std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
            (hi_open ? ")" : "]");
@@ -113,6 +122,16 @@ void Reader::FailAt(const std::string& key, const std::string& message) const {
   const bool present = self.IsMap() && self[key];
   throw ScenarioError(sources_->FileOf(p), present ? self[key].Mark().line + 1 : line(), p,
                       message);
+}
+
+void Reader::FailAtElement(const std::string& key, size_t i, const std::string& message) const {
+  const YAML::Node& self = node_;
+  const std::string p = Join(key) + "[" + std::to_string(i) + "]";
+  const bool present = self.IsMap() && self[key] && self[key].IsSequence() && i < self[key].size();
+  const int line = present && self[key][i].Mark().line >= 0 ? self[key][i].Mark().line + 1
+                   : present                                ? self[key].Mark().line + 1
+                                                            : this->line();
+  throw ScenarioError(sources_->FileOf(p), line, p, message);
 }
 
 bool Reader::Has(const std::string& key) const {
@@ -189,7 +208,7 @@ double Reader::Double(const std::string& key, double fallback, Range r) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   double v = fallback;
-  if (got && !ParseScalar(n, &v)) FailAt(key, "must be a number, got '" + YAML::Dump(n) + "'");
+  if (got && !ParseScalar(n, &v)) FailAt(key, "must be a number, got '" + Shown(n) + "'");
   if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + FormatNumber(v));
   Record(key, v);
   return v;
@@ -204,7 +223,7 @@ int Reader::Int(const std::string& key, int fallback, Range r) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   int v = fallback;
-  if (got && !ParseScalar(n, &v)) FailAt(key, "must be an integer, got '" + YAML::Dump(n) + "'");
+  if (got && !ParseScalar(n, &v)) FailAt(key, "must be an integer, got '" + Shown(n) + "'");
   if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + std::to_string(v));
   Record(key, v);
   return v;
@@ -214,7 +233,7 @@ bool Reader::Bool(const std::string& key, bool fallback) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   bool v = fallback;
-  if (got && !ParseScalar(n, &v)) FailAt(key, "must be true or false, got '" + YAML::Dump(n) + "'");
+  if (got && !ParseScalar(n, &v)) FailAt(key, "must be true or false, got '" + Shown(n) + "'");
   Record(key, v);
   return v;
 }
@@ -257,11 +276,9 @@ std::vector<double> Reader::Doubles(const std::string& key, const std::vector<do
     for (size_t i = 0; i < n.size(); ++i) {
       double x = 0;
       if (!ParseScalar(n[i], &x))
-        FailAt(key, "element " + std::to_string(i) + " must be a number, got '" + YAML::Dump(n[i]) +
-                        "'");
+        FailAtElement(key, i, "must be a number, got '" + Shown(n[i]) + "'");
       if (!r.Contains(x))
-        FailAt(key, "element " + std::to_string(i) + " must be " + r.Describe() + ", got " +
-                        FormatNumber(x));
+        FailAtElement(key, i, "must be " + r.Describe() + ", got " + FormatNumber(x));
       v.push_back(x);
     }
   }
@@ -284,7 +301,7 @@ std::vector<std::string> Reader::Strings(const std::string& key,
     if (!n.IsSequence()) FailAt(key, "must be a list of strings");
     v.clear();
     for (size_t i = 0; i < n.size(); ++i) {
-      if (!n[i].IsScalar()) FailAt(key, "element " + std::to_string(i) + " must be a string");
+      if (!n[i].IsScalar()) FailAtElement(key, i, "must be a string");
       v.push_back(n[i].as<std::string>());
     }
   }
@@ -309,7 +326,7 @@ JointVector Reader::JointMap(const std::string& key, const JointVector& fallback
 void Reader::Finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string& key = kv.first.Scalar();
     if (!read_->count(key)) {
       const std::string p = Join(key);
       throw ScenarioError(sources_->FileOf(p), kv.first.Mark().line + 1, p, "unknown key");

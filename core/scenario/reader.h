@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,19 +26,22 @@ class ScenarioError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key_path() const { return path_; }
+  const std::string& message() const { return message_; }  // the "what" alone
 
  private:
   std::string file_;
   int line_;
   std::string path_;
+  std::string message_;
 };
 
-// closed or open bounds for numeric values
+// closed or open bounds for numeric values; an infinite bound is no bound (values are finite)
 struct Range {
-  double lo = -1e300, hi = 1e300;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = -kInf, hi = kInf;
   bool lo_open = false, hi_open = false;
-  static Range Positive() { return {0.0, 1e300, true, false}; }
-  static Range NonNegative() { return {0.0, 1e300, false, false}; }
+  static Range Positive() { return {0.0, kInf, true, false}; }
+  static Range NonNegative() { return {0.0, kInf, false, false}; }
   static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
   bool Contains(double v) const;
@@ -85,6 +89,9 @@ class Reader {
   // error at this mapping or at one of its keys
   [[noreturn]] void Fail(const std::string& message) const;
   [[noreturn]] void FailAt(const std::string& key, const std::string& message) const;
+  // error at element i of the list under `key` (key path "key[i]", the element's line)
+  [[noreturn]] void FailAtElement(const std::string& key, size_t i,
+                                  const std::string& message) const;
 
   // throws on the first key of this mapping that no accessor read
   void Finish() const;

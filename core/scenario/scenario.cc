@@ -1,15 +1,30 @@
 #include "core/scenario/scenario.h"
 
+#include <console_bridge/console.h>
+
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
+
+#include "core/model/hand_model.h"
+#include "core/scenario/document.h"
 
 namespace inhand::scenario {
 namespace fs = std::filesystem;
 namespace {
 
 constexpr int kMaxIncludeDepth = 8;
+constexpr int kMaxIncludedFiles = 64;  // files read for one scenario, includes of includes too
+// the work one run may ask for: physics steps in total, video frames
+constexpr double kMaxPhysicsSteps = 1e7;
+constexpr double kMaxVideoFrames = 1e5;
 
 // records, for every key path of `node`, that it came from `file`
 void Claim(const YAML::Node& node, const std::string& path, const std::string& file,
@@ -17,54 +32,90 @@ void Claim(const YAML::Node& node, const std::string& path, const std::string& f
   sources->by_path[path] = file;
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string& key = kv.first.Scalar();
       Claim(kv.second, path.empty() ? key : path + "." + key, file, sources);
     }
   }
 }
 
-// overlay wins; maps merge key by key, everything else is replaced
+// overlay wins; maps merge key by key, everything else is replaced. The key nodes are the
+// files' own (the overlay's where both have a key), so every key keeps its line.
 YAML::Node Merge(const YAML::Node& base, const YAML::Node& overlay) {
   if (!base.IsMap() || !overlay.IsMap()) return overlay;
+  std::map<std::string, std::pair<YAML::Node, YAML::Node>> over;
+  for (const auto& kv : overlay) over.emplace(kv.first.Scalar(), std::pair(kv.first, kv.second));
   YAML::Node out(YAML::NodeType::Map);
-  for (const auto& kv : base) out[kv.first.as<std::string>()] = kv.second;
-  for (const auto& kv : overlay) {
-    const std::string key = kv.first.as<std::string>();
-    if (out[key] && out[key].IsMap() && kv.second.IsMap()) {
-      out[key] = Merge(out[key], kv.second);
+  std::set<std::string> in_base;
+  for (const auto& kv : base) {
+    in_base.insert(kv.first.Scalar());
+    const auto it = over.find(kv.first.Scalar());
+    if (it == over.end()) {
+      out.force_insert(kv.first, kv.second);
+    } else if (kv.second.IsMap() && it->second.second.IsMap()) {
+      out.force_insert(it->second.first, Merge(kv.second, it->second.second));
     } else {
-      out[key] = kv.second;
+      out.force_insert(it->second.first, it->second.second);
     }
   }
+  for (const auto& kv : overlay)
+    if (!in_base.count(kv.first.Scalar())) out.force_insert(kv.first, kv.second);
   return out;
 }
 
-YAML::Node LoadFile(const std::string& path, int line_of_include, const std::string& includer) {
-  std::ifstream in(path);
-  if (!in) {
-    if (includer.empty()) throw ScenarioError(path, 0, "", "cannot open scenario file");
-    throw ScenarioError(includer, line_of_include, "include", "cannot open '" + path + "'");
-  }
+// a scenario file's text: a regular file of bounded size
+std::string ReadScenarioText(const fs::path& path, const std::string& includer, int line) {
+  const auto fail = [&](const std::string& what) -> ScenarioError {
+    if (includer.empty()) return ScenarioError(path.string(), 0, "", what);
+    return ScenarioError(includer, line, "include", "'" + path.string() + "': " + what);
+  };
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw fail("cannot open scenario file");
+  if (fs::is_directory(st)) throw fail("is a directory, not a scenario file");
+  if (!fs::is_regular_file(st)) throw fail("not a regular file (a device, pipe or socket)");
+  if (fs::file_size(path, ec) > DocumentLimits::kMaxBytes)
+    throw fail("larger than " + std::to_string(DocumentLimits::kMaxBytes >> 20) +
+               " MiB (the limit for a scenario file)");
+  std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
-  try {
-    YAML::Node n = YAML::Load(ss.str());
-    if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    if (!n.IsMap()) throw ScenarioError(path, n.Mark().line + 1, "", "must be a mapping of keys");
-    return n;
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path, e.mark.line + 1, "", "malformed YAML: " + e.msg);
-  }
+  if (!in) throw fail("cannot read: " + std::string(std::strerror(errno)));
+  return ss.str();
 }
+
+// where `include: name` in `from` may be: beside `from`, then each folder of INHAND_PATH, then
+// the repository's scenarios/
+std::vector<fs::path> IncludeCandidates(const std::string& from, const std::string& name) {
+  if (fs::path(name).is_absolute()) return {fs::path(name)};
+  std::vector<fs::path> out{fs::path(from).parent_path() / name};
+  if (const char* env = std::getenv("INHAND_PATH")) {
+    std::stringstream ss(env);
+    for (std::string dir; std::getline(ss, dir, ':');)
+      if (!dir.empty()) out.push_back(fs::path(dir) / name);
+  }
+  out.push_back(fs::path(INHAND_MODELS_DIR).parent_path() / "scenarios" / name);
+  for (auto& p : out) p = p.lexically_normal();
+  return out;
+}
+
+struct IncludeState {
+  Sources* sources;
+  int files = 0;
+};
 
 // the file's own keys over its includes, recursively; `sources` learns where each key is from
 YAML::Node LoadWithIncludes(const std::string& path, int depth, int line, const std::string& from,
-                            Sources* sources) {
+                            IncludeState* state) {
   if (depth > kMaxIncludeDepth)
-    throw ScenarioError(from, line, "include", "includes nested too deep (a cycle?)");
-  YAML::Node self = LoadFile(path, line, from);
+    throw ScenarioError(
+        from, line, "include",
+        "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " (a cycle?)");
+  if (++state->files > kMaxIncludedFiles)
+    throw ScenarioError(
+        from, line, "include",
+        "more than " + std::to_string(kMaxIncludedFiles) + " files included in all (the limit)");
+  YAML::Node self = ParseDocument(ReadScenarioText(path, from, line), path, true);
   YAML::Node merged(YAML::NodeType::Map);
-  Sources own;
   if (self["include"]) {
     YAML::Node inc = self["include"];
     std::vector<YAML::Node> items;
@@ -77,35 +128,52 @@ YAML::Node LoadWithIncludes(const std::string& path, int depth, int line, const 
                           "must be a file or a list of files");
     }
     for (const auto& i : items) {
-      if (!i.IsScalar())
+      if (!i.IsScalar() || i.Scalar().empty())
         throw ScenarioError(path, i.Mark().line + 1, "include", "must be a file name");
-      const fs::path p = fs::path(path).parent_path() / i.as<std::string>();
-      merged = Merge(merged, LoadWithIncludes(p.lexically_normal().string(), depth + 1,
-                                              i.Mark().line + 1, path, sources));
+      const std::vector<fs::path> candidates = IncludeCandidates(path, i.Scalar());
+      const fs::path* found = nullptr;
+      for (const auto& c : candidates) {
+        std::error_code ec;
+        if (fs::exists(c, ec)) {
+          found = &c;
+          break;
+        }
+      }
+      if (!found) {
+        std::string tried;
+        for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c.string();
+        throw ScenarioError(path, i.Mark().line + 1, "include",
+                            "cannot open '" + i.Scalar() + "' (tried " + tried + ")");
+      }
+      merged = Merge(merged,
+                     LoadWithIncludes(found->string(), depth + 1, i.Mark().line + 1, path, state));
     }
     self.remove("include");
   }
-  for (const auto& kv : self) Claim(kv.second, kv.first.as<std::string>(), path, sources);
+  for (const auto& kv : self) Claim(kv.second, kv.first.Scalar(), path, state->sources);
   return Merge(merged, self);
 }
 
-// "tasks[2]" -> ("tasks", 2); "mass" -> ("mass", -1)
+// "tasks[2]" -> ("tasks", 2); "mass" -> ("mass", -1); a bad or huge index -> (seg, -2)
 std::pair<std::string, int> SplitIndex(const std::string& seg) {
   const auto open = seg.find('[');
-  if (open == std::string::npos || seg.back() != ']') return {seg, -1};
+  if (open == std::string::npos) return {seg, -1};
+  if (seg.back() != ']' || open == 0) return {seg, -2};
   const std::string digits = seg.substr(open + 1, seg.size() - open - 2);
-  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+  int index = -1;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || index < 0)
     return {seg, -2};
-  return {seg.substr(0, open), std::stoi(digits)};
+  return {seg.substr(0, open), index};
 }
 
 void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sources) {
   const std::string where = "--set " + o.key + "=" + o.value;
   YAML::Node value;
   try {
-    value = YAML::Load(o.value);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(where, index, o.key, "malformed value: " + e.msg);
+    value = ParseDocument(o.value, where, false);
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(where, index, o.key, e.message());
   }
   std::vector<std::string> parts;
   std::stringstream ss(o.key);
@@ -118,7 +186,8 @@ void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sourc
   for (size_t i = 0; i < parts.size(); ++i) {
     const auto [key, item] = SplitIndex(parts[i]);
     if (item == -2)
-      throw ScenarioError(where, index, o.key, "bad list index in '" + parts[i] + "'");
+      throw ScenarioError(where, index, o.key,
+                          "bad list index in '" + parts[i] + "' (want name[0], name[1], ...)");
     const bool last = i + 1 == parts.size();
     if (item < 0) {
       if (last) {
@@ -134,8 +203,11 @@ void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sourc
     }
     YAML::Node list = cur[key];
     if (!list || !list.IsSequence() || item >= static_cast<int>(list.size()))
-      throw ScenarioError(where, index, o.key,
-                          "'" + key + "' has no element " + std::to_string(item));
+      throw ScenarioError(
+          where, index, o.key,
+          "'" + key + "' has no element " + std::to_string(item) +
+              (list && list.IsSequence() ? " (it has " + std::to_string(list.size()) + ")"
+                                         : " (not a list)"));
     if (last) {
       list[item] = value;
       break;
@@ -146,6 +218,58 @@ void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sourc
     cur.reset(next);
   }
   sources->by_path[o.key] = where;
+}
+
+std::string FormatG(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// names become folder and file names (runs/<name>/, video.<camera>.mp4) and MJCF attributes
+bool IsSafeName(const std::string& n) {
+  if (n.empty() || n.size() > 100) return false;
+  if (!std::isalnum(static_cast<unsigned char>(n[0])) && n[0] != '_') return false;
+  for (char c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+      return false;
+  return true;
+}
+
+void CheckName(const Reader& r, const std::string& key, const std::string& name) {
+  if (!IsSafeName(name))
+    r.FailAt(key,
+             "must be 1-100 letters, digits, '_', '-' or '.', starting with a letter, digit "
+             "or '_' (it names files and folders), got '" +
+                 name + "'");
+}
+
+// a file stem made safe for the default name: other characters become '_'
+std::string SafeName(std::string stem) {
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  if (stem.empty() || stem[0] == '.' || stem[0] == '-') stem = "_" + stem;
+  return stem.substr(0, 100);
+}
+
+// the controller runs every n-th physics step, n whole: otherwise the rate that runs is not the
+// rate the scenario (and its resolved copy) says
+void CheckControlRate(const Reader& r, double rate, double timestep) {
+  const double physics = 1.0 / timestep;
+  const double n = physics / rate;
+  const double whole = std::round(n);
+  if (whole >= 1 && std::abs(n - whole) <= 1e-6 * n) return;
+  std::set<int> steps;  // whole step counts around n
+  for (double k = std::floor(n) - 1; k <= std::ceil(n) + 1; ++k)
+    if (k >= 1 && k < 1e6) steps.insert(static_cast<int>(k));
+  if (steps.empty()) steps.insert(1);
+  std::string near;
+  for (int k : steps)
+    near += (near.empty() ? "" : ", ") + FormatG(physics / k) +
+            (k == 1 ? " Hz (every step)" : " Hz (every " + std::to_string(k) + " steps)");
+  r.FailAt("control_rate", "must divide the physics rate " + FormatG(physics) +
+                               " Hz (1/physics.timestep) into whole steps, got " + FormatG(rate) +
+                               " Hz (" + FormatG(n) + " steps); possible rates near it: " + near);
 }
 
 std::string ResolveModelFile(const Reader& r, const std::string& key, const std::string& given) {
@@ -163,8 +287,27 @@ std::string ResolveModelFile(const Reader& r, const std::string& key, const std:
                     std::string(INHAND_MODELS_DIR) + ")");
 }
 
+// the hand URDF must be one this workbench can use, said at the key (urdfdom's console messages
+// silenced: they name neither the file nor the key)
+void CheckHandUrdf(const Reader& r, const std::string& key, const std::string& path) {
+  std::error_code ec;
+  if (fs::file_size(path, ec) > (64u << 20)) r.FailAt(key, "'" + path + "' is larger than 64 MiB");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto level = console_bridge::getLogLevel();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  try {
+    HandModel::FromUrdfString(ss.str(), path);
+  } catch (const std::exception& e) {
+    console_bridge::setLogLevel(level);
+    r.FailAt(key, std::string("not a usable hand URDF: ") + e.what());
+  }
+  console_bridge::setLogLevel(level);
+}
+
 void ReadPhysics(const Reader& r, PhysicsSpec* p) {
-  p->timestep = r.Double("timestep", p->timestep, Range::OpenClosed(0, 0.01));
+  p->timestep = r.Double("timestep", p->timestep, Range::Closed(1e-5, 0.01));
   p->integrator = r.Choice("integrator", p->integrator, {"euler", "implicit", "rk4"});
   p->cone = r.Choice("cone", p->cone, {"pyramidal", "elliptic"});
   p->impratio = r.Double("impratio", p->impratio, Range::Closed(1, 100));
@@ -176,6 +319,7 @@ void ReadPhysics(const Reader& r, PhysicsSpec* p) {
 
 void ReadHand(const Reader& r, HandSpec* h) {
   h->urdf = ResolveModelFile(r, "urdf", r.String("urdf", "hand/inhand_hand.urdf"));
+  CheckHandUrdf(r, "urdf", h->urdf);
   h->q_initial = r.JointMap("initial_q", JointVector::Zero());
   h->kp = r.Double("kp", h->kp, Range::OpenClosed(0, 1000));
   h->damping = r.Double("damping", h->damping, Range::Closed(0, 100));
@@ -213,7 +357,7 @@ void ReadObject(const Reader& r, ObjectSpec* o) {
   h.Finish();
   for (const Reader& d : r.MapList("disturbances")) {
     DisturbanceSpec s;
-    s.time = d.RequiredDouble("time", Range::NonNegative());
+    s.time = d.RequiredDouble("time", Range::Closed(0, 3600));
     s.duration = d.Double("duration", s.duration, Range::OpenClosed(0, 10));
     s.force = d.Vector3("force", s.force, Range::Closed(-1000, 1000));
     s.torque = d.Vector3("torque", s.torque, Range::Closed(-100, 100));
@@ -241,13 +385,18 @@ void ReadNoise(const Reader& r, NoiseSpec* n) {
   r.Finish();
 }
 
-void ReadOutputs(const Reader& r, const std::vector<CameraSpec>& cams, OutputSpec* o) {
+void ReadOutputs(const Reader& r, const std::vector<CameraSpec>& cams, double duration,
+                 OutputSpec* o) {
   o->video = r.Bool("video", o->video);
   o->width = r.Int("width", o->width, Range::Closed(16, 4096));
   o->height = r.Int("height", o->height, Range::Closed(16, 4096));
   if (o->width % 2 || o->height % 2)
     r.FailAt(o->width % 2 ? "width" : "height", "must be even (H.264 yuv420p)");
   o->fps = r.Double("fps", o->fps, Range::OpenClosed(0, 240));
+  if (o->video && o->fps * duration > kMaxVideoFrames)
+    r.FailAt("fps", FormatG(o->fps) + " fps for " + FormatG(duration) + " s is " +
+                        FormatG(o->fps * duration) + " video frames, more than the limit of " +
+                        FormatG(kMaxVideoFrames));
   o->camera = r.String("camera", o->camera);
   bool known = false;
   for (const auto& c : cams) known |= c.name == o->camera;
@@ -282,7 +431,8 @@ Override ParseOverride(const std::string& text) {
 Scenario LoadScenario(const std::string& path, const std::vector<Override>& overrides) {
   auto sources = std::make_shared<Sources>();
   sources->main_file = path;
-  YAML::Node root = LoadWithIncludes(path, 0, 0, "", sources.get());
+  IncludeState state{sources.get()};
+  YAML::Node root = LoadWithIncludes(path, 0, 0, "", &state);
   for (size_t i = 0; i < overrides.size(); ++i)
     ApplyOverride(root, overrides[i], static_cast<int>(i + 1), sources.get());
 
@@ -290,20 +440,26 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   s.file = path;
   s.resolved = std::make_shared<YAML::Node>(YAML::NodeType::Map);
   const Reader r(root, "", sources, s.resolved);
-  s.name = r.String("name", fs::path(path).stem().string());
+  s.name = r.String("name", SafeName(fs::path(path).stem().string()));
+  CheckName(r, "name", s.name);
   s.description = r.String("description", "");
   s.seed = static_cast<uint64_t>(r.Int("seed", 1, Range::Closed(0, 2147483647)));
   s.duration = r.Double("duration", s.duration, Range::OpenClosed(0, 3600));
   s.control_rate = r.Double("control_rate", s.control_rate, Range::OpenClosed(0, 10000));
   ReadPhysics(r.MapOr("physics"), &s.physics);
-  if (s.control_rate * s.physics.timestep > 1.0 + 1e-9)
-    r.FailAt("control_rate", "faster than the physics rate 1/physics.timestep");
+  CheckControlRate(r, s.control_rate, s.physics.timestep);
+  const double steps = s.duration / s.physics.timestep;
+  if (steps > kMaxPhysicsSteps)
+    r.FailAt("duration", FormatG(s.duration) + " s at physics.timestep " +
+                             FormatG(s.physics.timestep) + " s is " + FormatG(steps) +
+                             " physics steps, more than the limit of " + FormatG(kMaxPhysicsSteps));
   ReadHand(r.MapOr("hand"), &s.hand);
   ReadObject(r.MapOr("object"), &s.object);
   ReadNoise(r.MapOr("noise"), &s.noise);
   for (const Reader& c : r.MapList("cameras")) {
     CameraSpec cam;
     cam.name = c.RequiredString("name");
+    CheckName(c, "name", cam.name);
     cam.position = c.Vector3("position", cam.position, Range::Closed(-10, 10));
     cam.lookat = c.Vector3("lookat", cam.lookat, Range::Closed(-10, 10));
     cam.fovy = c.Double("fovy", cam.fovy, Range::OpenClosed(0, 170));
@@ -316,7 +472,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
     s.cameras.push_back(CameraSpec{"front", {0.32, 0.22, 0.16}, {0.07, 0.0, 0.03}, 45.0});
     s.cameras.push_back(CameraSpec{"side", {0.10, -0.35, 0.10}, {0.07, 0.0, 0.03}, 45.0});
   }
-  ReadOutputs(r.MapOr("outputs"), s.cameras, &s.outputs);
+  ReadOutputs(r.MapOr("outputs"), s.cameras, s.duration, &s.outputs);
   s.controller = r.MapOr("controller");
   r.Finish();
   return s;

@@ -17,6 +17,45 @@ struct Xml {
   std::ostream& Line() { return os << std::string(2 * depth, ' '); }
 };
 
+// a string as the text of an XML attribute value: names from the scenario and the URDF never
+// change the structure of the scene
+std::string Esc(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        // control characters are not allowed in XML 1.0 at all
+        out += (static_cast<unsigned char>(c) < 0x20 && c != '\t') ? '?' : c;
+    }
+  }
+  return out;
+}
+
+// a string inside an XML comment: "--" may not appear there
+std::string CommentText(const std::string& text) {
+  std::string out;
+  for (char c : Esc(text)) {
+    if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+    out += c;
+  }
+  return out;
+}
+
 std::string V(double a, double b, double c) {
   std::ostringstream os;
   os << std::setprecision(17) << a << " " << b << " " << c;
@@ -40,7 +79,7 @@ void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::HandSpec& hand) {
   for (const auto& c : link.collision_array) {
     if (!c || !c->geometry) continue;
     const bool pad = c->name.size() > 4 && c->name.compare(c->name.size() - 4, 4, "_pad") == 0;
-    auto& l = x.Line() << "<geom name=\"" << c->name << "\" pos=\"" << V(c->origin.position)
+    auto& l = x.Line() << "<geom name=\"" << Esc(c->name) << "\" pos=\"" << V(c->origin.position)
                        << "\" quat=\"" << Q(c->origin.rotation) << "\"";
     switch (c->geometry->type) {
       case urdf::Geometry::SPHERE: {
@@ -88,10 +127,10 @@ void EmitBody(Xml& x, const urdf::Link& link, const urdf::Joint* parent_joint,
               const scenario::HandSpec& hand) {
   if (parent_joint) {
     const auto& o = parent_joint->parent_to_joint_origin_transform;
-    x.Line() << "<body name=\"" << link.name << "\" pos=\"" << V(o.position) << "\" quat=\""
+    x.Line() << "<body name=\"" << Esc(link.name) << "\" pos=\"" << V(o.position) << "\" quat=\""
              << Q(o.rotation) << "\">\n";
   } else {
-    x.Line() << "<body name=\"" << link.name << "\" pos=\"0 0 0\">\n";
+    x.Line() << "<body name=\"" << Esc(link.name) << "\" pos=\"0 0 0\">\n";
   }
   ++x.depth;
   EmitInertial(x, link);
@@ -100,14 +139,14 @@ void EmitBody(Xml& x, const urdf::Link& link, const urdf::Joint* parent_joint,
       throw std::runtime_error("joint '" + parent_joint->name + "': only revolute and fixed");
     if (!parent_joint->limits)
       throw std::runtime_error("joint '" + parent_joint->name + "' has no limits");
-    x.Line() << "<joint name=\"" << parent_joint->name << "\" type=\"hinge\" axis=\""
+    x.Line() << "<joint name=\"" << Esc(parent_joint->name) << "\" type=\"hinge\" axis=\""
              << V(parent_joint->axis) << "\" limited=\"true\" range=\""
              << parent_joint->limits->lower << " " << parent_joint->limits->upper << "\" damping=\""
              << hand.damping << "\" armature=\"" << hand.armature << "\"/>\n";
   }
   EmitGeoms(x, link, hand);
   if (link.name.size() > 4 && link.name.compare(link.name.size() - 4, 4, "_tip") == 0)
-    x.Line() << "<site name=\"" << link.name << "\" size=\"0.004\" rgba=\"1 0.3 0.3 1\"/>\n";
+    x.Line() << "<site name=\"" << Esc(link.name) << "\" size=\"0.004\" rgba=\"1 0.3 0.3 1\"/>\n";
   for (const auto& j : link.child_joints) {
     for (const auto& child : link.child_links) {
       if (child->name == j->child_link_name) EmitBody(x, *child, j.get(), hand);
@@ -139,7 +178,7 @@ void EmitObject(Xml& x, const scenario::ObjectSpec& o) {
   ++x.depth;
   x.Line() << "<freejoint name=\"object\"/>\n";
   auto& l = x.Line() << "<geom name=\"" << SceneNames::kObjectGeom << "\" class=\"object\" type=\""
-                     << o.shape << "\" material=\"object\" size=\"";
+                     << Esc(o.shape) << "\" material=\"object\" size=\"";
   if (o.shape == "sphere") {
     l << o.size.x();
   } else if (o.shape == "cylinder" || o.shape == "capsule") {
@@ -171,9 +210,10 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
 
   const auto& p = s.physics;
   Xml x;
-  x.Line() << "<mujoco model=\"inhand_" << s.name << "\">\n";
+  x.Line() << "<mujoco model=\"inhand_" << Esc(s.name) << "\">\n";
   ++x.depth;
-  x.Line() << "<!-- composed by inhand from " << s.hand.urdf << " and " << s.file << " -->\n";
+  x.Line() << "<!-- composed by inhand from " << CommentText(s.hand.urdf) << " and "
+           << CommentText(s.file) << " -->\n";
   x.Line() << "<compiler angle=\"radian\" autolimits=\"true\" boundmass=\"1e-6\" "
               "boundinertia=\"1e-10\"/>\n";
   x.Line() << "<option timestep=\"" << p.timestep << "\" integrator=\""
@@ -216,7 +256,7 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   x.Line() << "<geom name=\"floor\" type=\"plane\" pos=\"0 0 -0.16\" size=\"0.6 0.6 0.01\" "
               "material=\"grid\" contype=\"0\" conaffinity=\"2\"/>\n";
   for (const auto& c : s.cameras)
-    x.Line() << "<camera name=\"" << c.name << "\" pos=\"" << V(c.position) << "\" xyaxes=\""
+    x.Line() << "<camera name=\"" << Esc(c.name) << "\" pos=\"" << V(c.position) << "\" xyaxes=\""
              << XyAxes(c.position, c.lookat) << "\" fovy=\"" << c.fovy << "\"/>\n";
   EmitBody(x, *root, nullptr, s.hand);
   EmitObject(x, s.object);
@@ -228,8 +268,8 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   for (Finger f : kAllFingers) {
     for (int j = 0; j < kJointsPerFinger; ++j) {
       const auto joint = urdf->getJoint(SceneNames::Joint(f, j));
-      x.Line() << "  <position name=\"" << joint->name << "\" joint=\"" << joint->name << "\" kp=\""
-               << s.hand.kp << "\" ctrlrange=\"" << joint->limits->lower << " "
+      x.Line() << "  <position name=\"" << Esc(joint->name) << "\" joint=\"" << Esc(joint->name)
+               << "\" kp=\"" << s.hand.kp << "\" ctrlrange=\"" << joint->limits->lower << " "
                << joint->limits->upper << "\" forcerange=\"" << -joint->limits->effort << " "
                << joint->limits->effort << "\"/>\n";
     }

@@ -1,0 +1,3 @@
+name: include_dir
+include: .
+object: {mass: 0.05}

@@ -1,0 +1,3 @@
+name: include_empty
+include: empty.yaml
+object: {mass: 0.05}

@@ -1,0 +1,5 @@
+include: ../../../scenarios/paper/hold_sphere.yaml
+name: include_unknown_nested
+object:
+  radius: 0.02
+  colour: red

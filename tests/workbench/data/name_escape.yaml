@@ -1,0 +1,2 @@
+include: ../../../scenarios/paper/hold_sphere.yaml
+name: ../victim

@@ -1,0 +1,3 @@
+name: non_scalar_key
+object:
+  [mass, radius]: 0.05

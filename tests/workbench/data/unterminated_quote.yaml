@@ -1,0 +1,5 @@
+name: "unterminated_quote
+object:
+  mass: -5
+controller:
+  type: joint_grasp
