@@ -1,10 +1,15 @@
 include(GoogleTest)
+if(INHAND_FUZZ)  # the fuzz build (clang, sanitizers): the fuzzer and its runs only
+  add_subdirectory(fuzz)
+  return()
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/CMakeLists.txt AND NOT INHAND_SKIP_CONTROLLER_TESTS)
   add_subdirectory(controller)
 endif()
 if(NOT INHAND_CONTROLLER_ONLY)
   add_subdirectory(render)
   add_subdirectory(workbench)
+  add_subdirectory(fuzz)
 endif()
 
 # the include boundaries of ARCHITECTURE.md as a test (runs in the controller-only preset too)

@@ -1,7 +1,9 @@
 #include "core/scenario/document.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -189,12 +191,19 @@ YAML::Node ParseDocument(const std::string& text, const std::string& origin, boo
     throw ScenarioError(origin, 1, "",
                         "larger than " + std::to_string(DocumentLimits::kMaxBytes >> 20) +
                             " MiB (the limit for a scenario)");
+  if (const size_t nul = text.find('\0'); nul != std::string::npos)
+    throw ScenarioError(origin,
+                        1 + static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n')),
+                        "", "contains a NUL byte (not a text file)");
   Checker check(text, origin);
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
     while (parser.HandleNextDocument(check)) {
     }
+  } catch (const YAML::DeepRecursion& e) {
+    throw ScenarioError(origin, LineOf(e.mark), "",
+                        "nested deeper than " + std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::Exception& e) {
     throw ScenarioError(origin, LineOf(e.mark), "", "malformed YAML: " + e.msg);
   }

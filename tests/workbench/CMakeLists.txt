@@ -21,3 +21,8 @@ if(INHAND_BUILD_BENCHMARKS)
   target_link_libraries(bench_workbench PRIVATE inhand_workbench benchmark::benchmark)
   target_compile_definitions(bench_workbench PRIVATE INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
 endif()
+
+# bad input through the command line: exit 2, located message, nothing written anywhere
+add_test(NAME cli_bad_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:inhand> ${INHAND_SOURCE_DIR})
+set_tests_properties(cli_bad_input PROPERTIES LABELS "workbench;cli" TIMEOUT 300)

@@ -1,0 +1,2 @@
+include: ../common/hand.yaml
+"object.mass": 1

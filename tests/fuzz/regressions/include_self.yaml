@@ -1,0 +1,2 @@
+include: input.yaml
+name: loop

@@ -1,0 +1,3 @@
+name: café
+object: {mass: 0.05}
+controller: {type: joint_grasp}
