@@ -8,3 +8,9 @@ target_compile_definitions(inhand_workbench PRIVATE
 
 add_executable(inhand main.cc)
 target_link_libraries(inhand PRIVATE inhand_workbench CLI11::CLI11)
+
+# inhand_sweep: `inhand sweep` (a local pool of `inhand run` processes, Slurm / GNU parallel
+# job files) and its summary and HTML report
+add_library(inhand_sweep STATIC sweep.cc report.cc)
+target_link_libraries(inhand_sweep PUBLIC inhand_workbench CLI11::CLI11 yaml-cpp)
+target_link_libraries(inhand PRIVATE inhand_sweep)

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/sweep.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"inhand: in-hand manipulation of unknown objects, simulated (MuJoCo " +
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
   render->add_option("-o,--out", render_args.out, "video file (default RUN/video.<camera>.mp4)");
   render->add_flag("--frames", render_args.frames_png, "also write PNG frames");
 
+  const inhand::app::SweepCommand sweep(cli);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,5 +69,6 @@ int main(int argc, char** argv) {
   if (*diff) return inhand::app::CmdDiff(diff_args);
   if (*plot) return inhand::app::CmdPlot(plot_args);
   if (*render) return inhand::app::CmdRender(render_args);
+  if (sweep.Selected()) return sweep.Run();
   return 2;
 }

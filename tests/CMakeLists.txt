@@ -10,6 +10,7 @@ if(NOT INHAND_CONTROLLER_ONLY)
   add_subdirectory(render)
   add_subdirectory(workbench)
   add_subdirectory(fuzz)
+  add_subdirectory(sweep)
 endif()
 
 # the include boundaries of ARCHITECTURE.md as a test (runs in the controller-only preset too)

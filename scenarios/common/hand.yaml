@@ -17,8 +17,8 @@ physics:
   # 50 g sphere slides out of a 1 N fingertip grasp within 3 s. impratio makes friction stiffer
   # than the normal constraint and the no-slip post-pass removes the rest of the creep (60 s
   # hold: 3.8 mm, no drop). 30 rather than 10: elliptic friction is softer than the pyramids'
-  # and at 10 the contacts slip during rotations (robustness sweep, tests/controller/
-  # robustness.sh: orientation RMS 0.023 -> 0.005 rad for a 20 g sphere, 0.023 -> 0.005 at
+  # and at 10 the contacts slip during rotations (robustness sweep, scenarios/sweeps/
+  # local_object_matrix.yaml: orientation RMS 0.023 -> 0.005 rad for a 20 g sphere, 0.023 -> 0.005 at
   # friction 0.8).
   impratio: 30
   noslip_iterations: 5

@@ -1,0 +1,23 @@
+# `inhand sweep`: the command line, resuming after Ctrl-C, the report in a browser, a real
+# single-node Slurm, and the pool's throughput
+set(sweep_args $<TARGET_FILE:inhand> ${INHAND_SOURCE_DIR})
+add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh ${sweep_args})
+add_test(NAME sweep_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume_test.sh ${sweep_args})
+add_test(NAME sweep_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_files_test.sh ${sweep_args})
+set_tests_properties(sweep_cli sweep_resume sweep_files PROPERTIES LABELS "cli;sweep" TIMEOUT 300)
+
+add_test(NAME sweep_report
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh ${sweep_args}
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_report.png)
+set_tests_properties(sweep_report PROPERTIES LABELS "report;sweep" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
+
+add_test(NAME sweep_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${sweep_args})
+set_tests_properties(sweep_slurm PROPERTIES LABELS "slurm;sweep" TIMEOUT 600
+  SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# the acceptance figure: -j 2 at least 1.8 times the throughput of -j 1 (minutes; label long)
+add_test(NAME sweep_bench
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_sweep.sh ${sweep_args} --min-ratio 1.8)
+set_tests_properties(sweep_bench PROPERTIES LABELS "long;bench;sweep" TIMEOUT 1800
+  RUN_SERIAL TRUE)
