@@ -356,7 +356,7 @@ class PoolProgress {
     const size_t ran = done_ - skipped_, left = total_ - done_;
     const std::string eta = ran == 0 ? "?" : Clock(elapsed / ran * left);
     const int bar = total_ ? static_cast<int>(30 * done_ / total_) : 30;
-    std::fprintf(stderr, "\r\033[K[%-30s] %zu/%zu cases, %zu running, %zu not complete  %s  ETA %s",
+    std::fprintf(stderr, "\r\033[K[%-30s] %zu/%zu cases, %zu running, %zu failed  %s  ETA %s",
                  std::string(bar, '#').c_str(), done_, total_, running, failed_,
                  Clock(elapsed).c_str(), eta.c_str());
   }
