@@ -119,8 +119,9 @@ CTask ReadCTask(const Reader& r) {
 
 TaskSpec ReadTask(const Reader& r) {
   TaskSpec s;
-  if (!r.Has("type")) r.FailAt("type", "missing (one of hold, manipulate, regrasp, ctask)");
-  const std::string type = r.Choice("type", "", {"hold", "manipulate", "regrasp", "ctask"});
+  if (!r.Has("type")) r.FailAt("type", "missing (one of hold, manipulate, regrasp, rotate, ctask)");
+  const std::string type =
+      r.Choice("type", "", {"hold", "manipulate", "regrasp", "rotate", "ctask"});
   if (type == "hold") {
     s.kind = TaskSpec::Kind::kHold;
     s.name = r.String("name", "hold");
@@ -139,6 +140,18 @@ TaskSpec ReadTask(const Reader& r) {
     s.regrasp.rotate_in_s1 = r.Bool("rotate_in_s1", s.regrasp.rotate_in_s1);
     s.step_rotation = r.Vector3("step_rotation", s.step_rotation, Range::Closed(-1, 1));
     s.step_duration = r.Double("step_duration", s.step_duration, Range::OpenClosed(0, 60));
+    s.action_timeout = r.Double("action_timeout", s.action_timeout, Range::OpenClosed(0, 60));
+  } else if (type == "rotate") {
+    // the finger gait derived from the commanded rotation (core/task/gait_plan.h)
+    s.kind = TaskSpec::Kind::kRegrasp;
+    s.rotate = true;
+    s.name = r.String("name", "rotate");
+    if (!r.Has("axis")) r.FailAt("axis", "missing (the rotation axis, palm frame)");
+    s.command.axis = r.Vector3("axis", Vec3::UnitX(), Range::Closed(-1e3, 1e3));
+    if (!(s.command.axis.norm() > 1e-9)) r.FailAt("axis", "must not be zero");
+    s.command.angle = r.Double("angle", s.command.angle, Range::Closed(-1000, 1000));
+    if (s.command.angle == 0) r.FailAt("angle", "must not be zero");
+    s.command.rate = r.Double("rate", s.command.rate, Range::OpenClosed(0, 10));
     s.action_timeout = r.Double("action_timeout", s.action_timeout, Range::OpenClosed(0, 60));
   } else {
     s.kind = TaskSpec::Kind::kCTask;

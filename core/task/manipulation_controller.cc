@@ -9,6 +9,8 @@ namespace {
 constexpr std::array<bool, kNumFingers> kAll = {true, true, true, true};
 // a lost finger looks for the object again at most this often before it waits where it is
 constexpr int kMaxReapproachRetries = 3;
+// a finger that has not reached its pre-point after this long approaches from where it is [s]
+constexpr double kMaxPreApproachTime = 1.0;
 
 }  // namespace
 
@@ -23,11 +25,23 @@ void ManipulationController::Reset(const SensorFrame& first) {
   phase_t_ = task_t_ = action_t_ = first.t;
   stable_since_ = settle_since_ = -1.0;
   task_index_ = 0;
+  // the grasp is taken at the comfortable contacts of the first gait task, if there is one
+  grasp_points_ = config_.grasp.points;
+  grasp_gait_ = GaitPlan{};
+  for (const TaskSpec& s : config_.tasks) {
+    if (s.kind != TaskSpec::Kind::kRegrasp) continue;
+    grasp_gait_ = PlanTaskGait(s);
+    break;
+  }
   Vec3 centroid = Vec3::Zero();
   for (const Vec3& p : config_.grasp.points) centroid += p / kNumFingers;
+  if (grasp_gait_.valid)
+    for (int i = 0; i < kNumFingers; ++i)
+      grasp_points_[i] =
+          RotateAbout(config_.grasp.points[i], centroid, grasp_gait_.axis, grasp_gait_.offset[i]);
   for (Finger f : kAllFingers) {
     const int i = Index(f);
-    const Vec3& p = config_.grasp.points[i];
+    const Vec3& p = grasp_points_[i];
     const Vec3 out =
         (p - centroid).norm() > 1e-9 ? Vec3((p - centroid).normalized()) : Vec3::Zero();
     primitive_[i] = std::make_unique<FingerPositionControl>(p + config_.grasp.standoff * out, false,
@@ -84,9 +98,12 @@ void ManipulationController::StepGrasp(const SensorFrame& frame) {
   int touched = 0;
   for (Finger f : kAllFingers) {
     const int i = Index(f);
-    if (pre_approach_[i] && (primitive_[i]->Converged() || frame.tactile[i].in_contact)) {
+    // on from the pre-point once there, touching, or stalled on the way (a link in the way)
+    const bool stalled = frame.t - phase_t_ >= kMaxPreApproachTime;
+    if (pre_approach_[i] &&
+        (primitive_[i]->Converged() || frame.tactile[i].in_contact || stalled)) {
       // from the pre-point straight at the set point, on through it until the touch
-      const Vec3& p = config_.grasp.points[i];
+      const Vec3& p = grasp_points_[i];
       const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
       primitive_[i] = std::make_unique<FingerCompositeControl>(p, p - tip, config_.grasp.overshoot,
                                                                -1.0, false, config_.convergence);
@@ -155,12 +172,28 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
       object_->Start(reference_, frame.t);
       break;
     }
-    case TaskSpec::Kind::kRegrasp:
-      regrasp_ = RegraspPlanner(s.regrasp);
+    case TaskSpec::Kind::kRegrasp: {
+      gait_ = PlanTaskGait(s);
+      RegraspConfig rc = s.regrasp;
+      rc.order = gait_.order;
+      if (s.rotate) rc.periods = gait_.steps;
+      step_duration_ = s.rotate ? gait_.step_duration : s.step_duration;
+      // the comfortable contacts: where the fingers hold now, turned from the grasp's own
+      // offset to this gait's, about the object's estimated centre
+      Vec3 centre = Vec3::Zero();
+      for (const Vec3& p : nominal_tip_) centre += p / kNumFingers;
+      if (has_pose_) centre = pose_.translation();
+      for (int i = 0; i < kNumFingers; ++i) {
+        Vec3 p = nominal_tip_[i];
+        if (grasp_gait_.valid) p = RotateAbout(p, centre, grasp_gait_.axis, -grasp_gait_.offset[i]);
+        comfortable_[i] = gait_.valid ? RotateAbout(p, centre, gait_.axis, gait_.offset[i]) : p;
+      }
+      regrasp_ = RegraspPlanner(rc);
       regrasp_.Start();
       regrasp_active_ = true;
       StartRegraspAction(frame);
       break;
+    }
     case TaskSpec::Kind::kCTask: {
       if (!s.ctask.motion.empty()) {
         std::set<Finger> fingers;
@@ -180,8 +213,18 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
   }
 }
 
+GaitPlan ManipulationController::PlanTaskGait(const TaskSpec& s) const {
+  const RotationCommand c =
+      s.rotate ? s.command : CommandOfSteps(s.step_rotation, s.regrasp.cycles, s.step_duration);
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& p : config_.grasp.points) centroid += p / kNumFingers;
+  const JointVector posture =
+      config_.grasp.has_posture ? config_.grasp.posture : JointVector::Zero();
+  // a fixed-step task (c.step > 0) keeps its step: the reach sets the contacts and the order
+  return PlanGait(*model_, config_.grasp.points, centroid, posture, c, config_.gait);
+}
+
 void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
-  const TaskSpec& s = config_.tasks[task_index_];
   const RegraspAction& a = regrasp_.action();
   action_t_ = frame.t;
   std::array<bool, kNumFingers> holding{};
@@ -194,7 +237,7 @@ void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
           tip, config_.explore_force, config_.convergence, config_.explore_ramp);
     } else if (i == a.explorer && a.kind == ActionKind::kRotate) {
       // slide back to the comfortable contact while the others rotate
-      primitive_[i] = std::make_unique<FingerHybridControl>(nominal_tip_[i], config_.explore_force,
+      primitive_[i] = std::make_unique<FingerHybridControl>(comfortable_[i], config_.explore_force,
                                                             config_.convergence);
     } else if (primitive_[i]->role() != FingerRole::kGrip) {
       primitive_[i] = Grip(true);
@@ -208,7 +251,7 @@ void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
     for (Finger f : kAllFingers)
       if (a.rotating[Index(f)]) fingers.insert(f);
     object_ = std::make_unique<ObjectCompositeManipulation>(
-        ObjectMotionProfile({{s.step_rotation, Vec3::Zero(), s.step_duration}},
+        ObjectMotionProfile({{gait_.axis * gait_.step, Vec3::Zero(), step_duration_}},
                             Interpolation::kMinimumJerk),
         fingers);
     object_->Start(reference_, frame.t);
@@ -232,7 +275,7 @@ void ManipulationController::StepRegrasp(const SensorFrame& frame) {
     e.grip_settled = conv && primitive_[a.explorer]->role() == FingerRole::kGrip;
   }
   e.motion_done = object_ && object_->Done();
-  const double budget = s.action_timeout + (a.kind == ActionKind::kRotate ? s.step_duration : 0);
+  const double budget = s.action_timeout + (a.kind == ActionKind::kRotate ? step_duration_ : 0);
   e.timeout = frame.t - action_t_ > budget;
   if (!regrasp_.Update(e)) return;
   if (a.kind == ActionKind::kRotate) FinishMotion();

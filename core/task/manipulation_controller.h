@@ -27,6 +27,7 @@
 
 #include "core/control/local_controller.h"
 #include "core/task/controller.h"
+#include "core/task/gait_plan.h"
 #include "core/task/primitives.h"
 #include "core/task/regrasp_planner.h"
 #include "core/task/task_description.h"
@@ -54,12 +55,15 @@ struct TaskSpec {
   Interpolation interpolation = Interpolation::kMinimumJerk;
   std::set<Finger> fingers = {Finger::kThumb, Finger::kFore, Finger::kMiddle, Finger::kRing};
   double settle = 0.5;  // hold after the motion [s]
-  // regrasp
+  // regrasp: fixed steps (step_rotation per rotation action, 4 x cycles of them) or, with
+  // `rotate`, the command in the user's terms; the gait (GaitPlan) is derived from either
   RegraspConfig regrasp;
   Vec3 step_rotation = Vec3(0.17, 0, 0);  // object rotation per rotate action, palm axes [rad]
   double step_duration = 1.0;             // [s]
-  double action_timeout = 3.0;            // a guard gives up waiting after this [s]
-  double final_hold = 0.5;                // in S1 after the last action, before the next task [s]
+  bool rotate = false;
+  RotationCommand command;
+  double action_timeout = 3.0;  // a guard gives up waiting after this [s]
+  double final_hold = 0.5;      // in S1 after the last action, before the next task [s]
   // ctask
   CTask ctask;
 };
@@ -76,6 +80,7 @@ struct ManipulationConfig {
   // a re-approach that has not touched after this long starts again from the latest pose
   // estimate, reaching one overshoot further each time [s]
   double replan_retry = 0.5;
+  GaitLimits gait;  // how the finger gait is derived from a commanded rotation
   std::vector<TaskSpec> tasks;
 };
 
@@ -93,6 +98,8 @@ class ManipulationController final : public Controller {
   int regrasp_state() const { return regrasp_active_ ? regrasp_.state() : kStateNone; }
   const RegraspPlanner& regrasp() const { return regrasp_; }
   const Pose& filtered_pose() const { return pose_; }
+  // the gait of the running (or last) regrasp task
+  const GaitPlan& gait() const { return gait_; }
 
  private:
   void UpdatePose(const SensorFrame& frame);
@@ -100,6 +107,8 @@ class ManipulationController final : public Controller {
   void StepGrasp(const SensorFrame& frame);
   void StartTask(const SensorFrame& frame);
   void StepTask(const SensorFrame& frame);
+  // the gait a regrasp task asks for, planned from the set (neutral) grasp
+  GaitPlan PlanTaskGait(const TaskSpec& s) const;
   void StartRegraspAction(const SensorFrame& frame);
   void StepRegrasp(const SensorFrame& frame);
   void StartPTask(const SensorFrame& frame, Finger f);
@@ -142,6 +151,13 @@ class ManipulationController final : public Controller {
   // regrasp
   RegraspPlanner regrasp_;
   bool regrasp_active_ = false;
+  GaitPlan gait_;
+  // the set contacts the approach aims at: the configured ones turned to the comfortable
+  // contacts of the first gait task, and that turn per finger (the grasp's own offset)
+  std::array<Vec3, kNumFingers> grasp_points_{};
+  GaitPlan grasp_gait_;
+  std::array<Vec3, kNumFingers> comfortable_{};  // palm frame, this gait task
+  double step_duration_ = 1.0;
   // ctask
   std::array<size_t, kNumFingers> ptask_index_{};
   std::array<double, kNumFingers> ptask_t_{};

@@ -61,14 +61,15 @@ int ExplorerOf(int state) {
 
 void RegraspPlanner::Start() {
   plan_.clear();
-  // per explorer in the order R, M, F, T: (A1), exploration, rotation, grip
-  constexpr std::array<std::array<int, 3>, 4> kSteps = {
-      {{4, 2, 3}, {7, 5, 6}, {10, 8, 9}, {13, 11, 12}}};
-  for (int c = 0; c < config_.cycles; ++c) {
-    for (const auto& s : kSteps) {
-      if (config_.rotate_in_s1) plan_.push_back(1);
-      plan_.insert(plan_.end(), s.begin(), s.end());
-    }
+  // per period, by its explorer (canonical finger order T, F, M, R): (A1), exploration,
+  // rotation, grip
+  constexpr std::array<std::array<int, 3>, kNumFingers> kSteps = {
+      {{13, 11, 12}, {10, 8, 9}, {7, 5, 6}, {4, 2, 3}}};
+  const int periods = config_.periods > 0 ? config_.periods : kNumFingers * config_.cycles;
+  for (int k = 0; k < periods; ++k) {
+    const auto& s = kSteps[config_.order[k % kNumFingers]];
+    if (config_.rotate_in_s1) plan_.push_back(1);
+    plan_.insert(plan_.end(), s.begin(), s.end());
   }
   step_ = 0;
   state_ = kStateS1;

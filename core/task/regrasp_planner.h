@@ -4,7 +4,8 @@
 // comfortable contact with a small force; then it grips again. Roles rotate R, M, F, T, and
 // every change of finger roles passes through S1 (all four grip).
 //
-// One cycle: S1 -A4-> S2 -A2-> S2 -A3-> S1 -A7-> S3 -A5-> S3 -A6-> S1 -A10-> S4 -A8-> S4
+// One cycle (the paper's order; GaitPlan derives others from the commanded axis):
+//            S1 -A4-> S2 -A2-> S2 -A3-> S1 -A7-> S3 -A5-> S3 -A6-> S1 -A10-> S4 -A8-> S4
 //            -A9-> S1 -A13-> S5 -A11-> S5 -A12-> S1   (optionally A1, TFMR Rotate, in S1 first)
 //
 // inputs: RegraspEvents (abstract events computed from the SensorFrame by the task layer).
@@ -46,8 +47,11 @@ struct RegraspEvents {
 };
 
 struct RegraspConfig {
-  int cycles = 1;             // full R, M, F, T cycles
+  int cycles = 1;             // full cycles of four periods (one per finger)
   bool rotate_in_s1 = false;  // A1 (TFMR Rotate) in S1 before each exploration
+  // the exploring finger of each period, repeated (finger indices); the paper's R, M, F, T
+  std::array<int, kNumFingers> order = {3, 2, 1, 0};
+  int periods = 0;  // > 0: this many periods (explore, rotate, grip) instead of 4 x cycles
 };
 
 class RegraspPlanner {

@@ -10,9 +10,11 @@
 # local_controller.yaml, F, M and R all touch the top: with T at 0.1 N nothing holds the object.
 #
 # Workspace: a rotation step moves the three grip contacts with the object (eq. 2), the
-# explorer slides back to its comfortable contact; over a cycle each finger is carried up to
-# three steps (30 deg) before it slides back. The comfortable contacts are therefore set at
-# -15 deg about x from the cross, so every finger works in -15..+15 deg around it.
+# explorer slides back to its comfortable contact; over a cycle each finger is carried three
+# steps before it slides back. The set points below are the cross itself; the controller turns
+# them to the comfortable contacts of the gait task it will run (core/task/gait_plan.h: about
+# +x by 10 deg steps every finger sits -15 deg about x from the cross, so it works in -15..+15
+# deg around it; other axes give other contacts and finger orders).
 # Object centre (0.085, 0, 0.05), contacts at r + tip radius = 0.037 m from it.
 # Tip targets and postures: IK on the HandModel (scratch program, see the issue 4 note).
 controller:
@@ -54,10 +56,10 @@ controller:
   grasp:
     # fingertip centres where the set contacts are expected (palm frame) [m]
     points:
-      T: [0.0937, -0.0089, 0.0118]
-      F: [0.0694, 0.0353, 0.0419]
-      M: [0.0855, 0.0095, 0.0803]
-      R: [0.0694, -0.0321, 0.0600]
+      T: [0.0937, 0.000932, 0.010501]
+      F: [0.0694, 0.035838, 0.051014]
+      M: [0.0855, 0.000980, 0.081429]
+      R: [0.0694, -0.033950, 0.051056]
     standoff: 0.015
     overshoot: 0.015
     stable_time: 0.3

@@ -1,7 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/task/gait_plan.h"
 #include "core/task/regrasp_planner.h"
 #include "core/task/task_description.h"
+#include "tests/controller/test_util.h"
 
 namespace inhand {
 namespace {
@@ -214,6 +221,121 @@ TEST(TaskDescription, RejectsExploringOutOfContactAndBadMotion) {
   ASSERT_TRUE(issue.has_value());
   EXPECT_EQ(issue->finger, -1);
   EXPECT_EQ(issue->key, "motion");
+}
+
+// GaitPlan: the finger gait derived from the commanded axis, on the repository hand and the
+// gait grasp of scenarios/paper/gait_controller.yaml (the "cross": T below, M on top, F at +y,
+// R at -y of an object about (0.085, 0, 0.05))
+class GaitPlanTest : public ::testing::Test {
+ protected:
+  GaitPlanTest() {
+    tips_ = {Vec3(0.0937, 0.000932, 0.010501), Vec3(0.0694, 0.035838, 0.051014),
+             Vec3(0.0855, 0.000980, 0.081429), Vec3(0.0694, -0.033950, 0.051056)};
+    const std::array<std::array<double, 4>, 4> q = {{{-0.090, 0.198, 0.370, 1.100},
+                                                     {0.193, 0.363, 1.214, 1.107},
+                                                     {-0.117, 0.578, 0.308, 0.873},
+                                                     {-0.188, 0.131, 1.369, 0.523}}};
+    for (int i = 0; i < kNumFingers; ++i)
+      for (int j = 0; j < kJointsPerFinger; ++j) posture_[i * kJointsPerFinger + j] = q[i][j];
+    for (const Vec3& p : tips_) centre_ += p / kNumFingers;
+  }
+  GaitPlan Plan(const Vec3& axis, double angle = 2 * M_PI, double rate = 0.3) const {
+    return PlanGait(testing::Hand(), tips_, centre_, posture_, {axis, angle, rate});
+  }
+  std::array<Vec3, kNumFingers> tips_;
+  JointVector posture_ = JointVector::Zero();
+  Vec3 centre_ = Vec3::Zero();
+};
+
+std::string Order(const GaitPlan& p) {
+  std::string s;
+  for (int i : p.order) s += kFingerLetter[i];
+  return s;
+}
+
+TEST_F(GaitPlanTest, AboutPlusXIsThePapersGait) {
+  const GaitPlan p = Plan(Vec3::UnitX());
+  ASSERT_TRUE(p.valid);
+  EXPECT_EQ(Order(p), "RMFT");  // S2, S3, S4, S5 in turn: Fig. 10
+  EXPECT_LE(p.step, GaitLimits{}.max_step + 1e-12);
+  EXPECT_NEAR(p.step * p.steps, 2 * M_PI, 1e-9);
+  // the comfortable contacts sit behind the grasp, so each sweep is centred on the reach
+  for (int i = 0; i < kNumFingers; ++i) EXPECT_LT(p.offset[i], 0) << kFingerLetter[i];
+}
+
+TEST_F(GaitPlanTest, TheOppositeSenseReversesOrderAndOffsets) {
+  const GaitPlan plus = Plan(Vec3::UnitX()), minus = Plan(-Vec3::UnitX());
+  ASSERT_TRUE(minus.valid);
+  EXPECT_EQ(Order(minus), "RTFM");
+  // a negative angle about +x is the same command as a positive one about -x
+  const GaitPlan neg = Plan(Vec3::UnitX(), -2 * M_PI);
+  EXPECT_TRUE(neg.axis.isApprox(-Vec3::UnitX()));
+  EXPECT_EQ(Order(neg), "RTFM");
+  for (int i = 0; i < kNumFingers; ++i) {
+    EXPECT_NEAR(neg.offset[i], minus.offset[i], 1e-12);
+    // about -x a finger reaches as far as about +x the other way
+    EXPECT_NEAR(minus.hi[i], -plus.lo[i], 1e-9) << kFingerLetter[i];
+  }
+}
+
+TEST_F(GaitPlanTest, EveryFingerSweepsInsideItsReachAboutAnyAxis) {
+  const std::vector<Vec3> axes = {Vec3::UnitX(),
+                                  -Vec3::UnitX(),
+                                  Vec3::UnitY(),
+                                  -Vec3::UnitY(),
+                                  Vec3::UnitZ(),
+                                  -Vec3::UnitZ(),
+                                  Vec3(1, 1, 0) / std::sqrt(2.0)};
+  for (const Vec3& axis : axes) {
+    const GaitPlan p = Plan(axis, 7.0, 0.5);
+    ASSERT_TRUE(p.valid) << axis.transpose();
+    EXPECT_GE(p.step, GaitLimits{}.min_step);
+    EXPECT_NEAR(p.step * p.steps, 7.0, 1e-9);
+    EXPECT_NEAR(p.step_duration, std::max(GaitLimits{}.min_step_duration, p.step / 0.5), 1e-12);
+    std::string order = Order(p);
+    std::sort(order.begin(), order.end());
+    EXPECT_EQ(order, "FMRT") << "each finger explores once per cycle";
+    for (int i = 0; i < kNumFingers; ++i) {
+      EXPECT_LE(p.lo[i], 0.0);
+      EXPECT_GE(p.hi[i], 0.0);
+      EXPECT_GE(p.offset[i], p.lo[i] - 1e-12) << axis.transpose() << " " << kFingerLetter[i];
+      EXPECT_LE(p.offset[i] + 3 * p.step, p.hi[i] + 1e-12)
+          << axis.transpose() << " " << kFingerLetter[i];
+    }
+  }
+}
+
+TEST_F(GaitPlanTest, ARegraspTaskKeepsItsStepAndCycles) {
+  const RotationCommand c = CommandOfSteps(Vec3(0.1745, 0, 0), 10, 1.0);
+  EXPECT_NEAR(c.angle, 40 * 0.1745, 1e-12);
+  EXPECT_NEAR(c.rate, 0.1745, 1e-12);
+  const GaitPlan p = PlanGait(testing::Hand(), tips_, centre_, posture_, c);
+  ASSERT_TRUE(p.valid);
+  EXPECT_EQ(p.steps, 40);
+  EXPECT_NEAR(p.step, 0.1745, 1e-12);
+  EXPECT_EQ(Order(p), "RMFT");
+}
+
+TEST_F(GaitPlanTest, OutOfReachIsNoPlan) {
+  std::array<Vec3, kNumFingers> far = tips_;
+  for (Vec3& p : far) p += Vec3(0.3, 0, 0);  // no finger reaches 30 cm out
+  EXPECT_FALSE(
+      PlanGait(testing::Hand(), far, centre_ + Vec3(0.3, 0, 0), posture_, {Vec3::UnitX(), 1.0, 0.3})
+          .valid);
+  EXPECT_FALSE(Plan(Vec3::Zero()).valid);
+}
+
+TEST_F(GaitPlanTest, PrintsThePlans) {
+  for (const Vec3& axis : {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) {
+    for (double sign : {1.0, -1.0}) {
+      const GaitPlan p = Plan(sign * axis);
+      std::printf("axis %+.0f %+.0f %+.0f step %.3f order %s", p.axis.x(), p.axis.y(), p.axis.z(),
+                  p.step, Order(p).c_str());
+      for (int i = 0; i < kNumFingers; ++i)
+        std::printf("  %c [%.2f %.2f] c %.2f", kFingerLetter[i], p.lo[i], p.hi[i], p.offset[i]);
+      std::printf("\n");
+    }
+  }
 }
 
 }  // namespace

@@ -10,6 +10,16 @@ target_compile_definitions(workbench_tests PRIVATE
 gtest_discover_tests(workbench_tests PROPERTIES LABELS workbench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
+# the long matrices (label `long`, left out of the default preset: ctest --preset long)
+add_executable(workbench_long_tests gait_matrix_test.cc)
+target_link_libraries(workbench_long_tests PRIVATE inhand_workbench GTest::gtest_main)
+target_compile_definitions(workbench_long_tests PRIVATE
+  INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}"
+  INHAND_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  INHAND_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+gtest_discover_tests(workbench_long_tests PROPERTIES LABELS "workbench;long" TIMEOUT 600
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
 # the command line as a user types it
 add_test(NAME cli_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke_test.sh $<TARGET_FILE:inhand> ${INHAND_SOURCE_DIR})

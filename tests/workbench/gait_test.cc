@@ -13,6 +13,7 @@
 
 #include "core/trace/trace_diff.h"
 #include "core/trace/trace_table.h"
+#include "tests/workbench/gait_measure.h"
 #include "tests/workbench/test_util.h"
 
 namespace inhand {
@@ -198,6 +199,22 @@ TEST(GaitAcceptance, ReapproachRetriesUntilItFindsTheObjectAgain) {
                                           {"controller.replan_retry=10"});
   ASSERT_TRUE(no_retry.ok) << no_retry.error;
   EXPECT_EQ(testing::Metric(no_retry, "dropped"), 1.0);
+}
+
+// A rotation in the user's terms, {type: rotate, axis, angle, rate}: about -x, where the paper's
+// fixed layout (comfortable contacts -15 deg about x) dropped the sphere in its first cycle, the
+// derived gait turns it 2 pi with 0.5 cm vision noise (the whole axis x seed matrix is the long
+// GaitMatrix test)
+TEST(GaitAcceptance, RotateTaskTurnsTheSphereAboutMinusX) {
+  const std::string dir = testing::FreshDir("run");
+  const auto r = testing::RunPaper("gait_sphere", dir, {"controller.tasks[1].axis=[-1,0,0]"});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  const auto m = testing::MeasureRotation(dir + "/trace.csv", Eigen::Vector3d(-1, 0, 0));
+  EXPECT_GE(m.about_axis, 2 * M_PI);
+  EXPECT_GT(m.full_turn, 0);
+  // the finger order about -x is the paper's reversed: R, T, F, M (S2 S5 S4 S3)
+  EXPECT_EQ(r.state_sequence.substr(0, 26), "S1 S2 S1 S5 S1 S4 S1 S3 S1");
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+// GaitPlan: the finger gait of the regrasp planner (paper §II.C, Fig. 4) derived from a rotation
+// the user commands in the palm frame, {axis, angle, rate}, instead of one fixed layout.
+//
+// In one gait period a finger explores and slides back to its comfortable contact, then it is
+// carried by the other fingers' rotation steps until it explores again: over a cycle of four
+// periods every finger sweeps [c, c + 3 s] about the axis (c its comfortable contact angle, s
+// the step). What the hand can reach about the commanded axis therefore sets the plan:
+//
+//   - each finger's reachable range [lo, hi] about the axis: its grasp tip rotated about the
+//     grasp centre stays inside the finger's joint limits (IK on the HandModel, from the grasp
+//     posture) with the contact on the pad, clear of the distal link; searched outwards from
+//     the grasp;
+//   - the step s: the narrowest range holds three steps, at most `max_step`;
+//   - each comfortable contact c: the finger's sweep centred on its grasp contact, shifted
+//     inside its reach where the reach ends sooner on one side;
+//   - the finger order: against the travel about the axis (the exploring finger slides back
+//     towards the finger behind it), starting with R as the paper does: about +x that is the
+//     paper's R, M, F, T (S2, S3, S4, S5);
+//   - the number of rotation steps and their duration from the angle and the mean rate.
+//
+// inputs: the HandModel, the grasp tips (palm frame), the centre they surround, the posture,
+// the command. outputs: the plan. Pure kinematics: nothing about the object but the centre the
+// set contacts surround; no MuJoCo.
+#pragma once
+
+#include <array>
+
+#include "core/model/hand_model.h"
+
+namespace inhand {
+
+// what the user asks for: rotate `angle` about `axis` (palm frame, any direction; the sign of
+// the angle or of the axis gives the sense) at a mean `rate`
+struct RotationCommand {
+  Vec3 axis = Vec3::UnitX();
+  double angle = 2 * M_PI;  // [rad], may exceed 2 pi
+  double rate = 0.3;        // mean rate over the whole rotation [rad/s]
+  double step = 0.0;        // > 0: a fixed rotation step (a regrasp task's) [rad]
+};
+
+struct GaitLimits {
+  double max_step = 0.1745;     // largest rotation step [rad] (the paper's 10 deg)
+  double min_step = 0.02;       // below this the plan is refused [rad]
+  double search = 0.8;          // the reach search looks this far either way [rad]
+  double resolution = 0.01;     // ... in steps of [rad]
+  double joint_margin = 0.05;   // a reachable tip keeps this far from every joint limit [rad]
+  double ik_tolerance = 0.001;  // a reachable tip is solved to within [m]
+  // ... and the contact (towards the centre) makes at least this angle with the distal link,
+  // so it stays on the fingertip pad [rad]
+  double min_pad_angle = 75 * M_PI / 180;
+  double min_step_duration = 0.2;  // a rotation step takes at least [s]
+};
+
+struct GaitPlan {
+  bool valid = false;
+  Vec3 axis = Vec3::UnitX();   // unit, rotation sense (the angle is positive about it)
+  double angle = 0.0;          // total [rad]
+  double step = 0.0;           // per rotation action [rad]
+  int steps = 0;               // rotation actions (one per gait period)
+  double step_duration = 1.0;  // first estimate [s]; the controller shortens it by what it waits
+  std::array<int, kNumFingers> order{};        // exploring finger per period, repeated
+  std::array<double, kNumFingers> lo{}, hi{};  // reachable contact angle about the axis [rad]
+  std::array<double, kNumFingers> offset{};    // comfortable contact angle from the grasp [rad]
+};
+
+// p rotated by `angle` about the line through `centre` along unit `axis`
+Vec3 RotateAbout(const Vec3& p, const Vec3& centre, const Vec3& axis, double angle);
+
+// @pre |command.axis| > 0
+GaitPlan PlanGait(const HandModel& model, const std::array<Vec3, kNumFingers>& tips,
+                  const Vec3& centre, const JointVector& posture, const RotationCommand& command,
+                  const GaitLimits& limits = {});
+
+// the command a fixed-step regrasp task (step_rotation per rotation action, `cycles` cycles of
+// four periods) amounts to
+RotationCommand CommandOfSteps(const Vec3& step_rotation, int cycles, double step_duration);
+
+}  // namespace inhand

@@ -1,0 +1,59 @@
+// The axis x seed matrix of issue 10 (label `long`, `ctest --preset long`): the 2.5 cm, 50 g
+// sphere turned 2 pi about +-x, +-y, +-z and (1, 1, 0)/sqrt 2 with 0.5 cm vision noise, seeds
+// 1-5, on one gait controller configuration (scenarios/paper/gait_sphere.yaml), from ground
+// truth: no drop, >= 2 pi about the commanded axis, the axis tilted <= 0.1 rad, and the mean
+// rate over the whole 2 pi >= 0.3 rad/s about x and z, >= 0.2 rad/s about y.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "tests/workbench/gait_measure.h"
+#include "tests/workbench/test_util.h"
+
+namespace inhand {
+namespace {
+
+struct Case {
+  const char* name;
+  double x, y, z;
+  double min_rate;  // [rad/s]
+};
+
+constexpr Case kAxes[] = {{"PlusX", 1, 0, 0, 0.3},
+                          {"MinusX", -1, 0, 0, 0.3},
+                          {"PlusY", 0, 1, 0, 0.2},
+                          {"MinusY", 0, -1, 0, 0.2},
+                          {"PlusZ", 0, 0, 1, 0.3},
+                          {"MinusZ", 0, 0, -1, 0.3},
+                          {"XY", M_SQRT1_2, M_SQRT1_2, 0, 0.2}};
+
+class GaitMatrix : public ::testing::TestWithParam<std::tuple<Case, int>> {};
+
+TEST_P(GaitMatrix, TurnsTheSphereTwoPiAboutTheCommandedAxis) {
+  const auto& [c, seed] = GetParam();
+  std::ostringstream axis;
+  axis << "controller.tasks[1].axis=[" << c.x << "," << c.y << "," << c.z << "]";
+  const std::string dir = testing::FreshDir("run");
+  const auto r =
+      testing::RunPaper("gait_sphere", dir, {axis.str(), "seed=" + std::to_string(seed)});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
+  const auto m = testing::MeasureRotation(dir + "/trace.csv", Eigen::Vector3d(c.x, c.y, c.z));
+  EXPECT_GE(m.about_axis, 2 * M_PI);
+  EXPECT_LE(m.max_drift, 0.1);
+  EXPECT_GE(m.rate, c.min_rate);
+  std::printf("%s seed %d: %.3f rad about the axis, drift %.3f rad, rate %.3f rad/s\n", c.name,
+              seed, m.about_axis, m.max_drift, m.rate);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sphere, GaitMatrix,
+                         ::testing::Combine(::testing::ValuesIn(kAxes), ::testing::Range(1, 6)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param).name) + "_seed" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
+
+}  // namespace
+}  // namespace inhand

@@ -1,0 +1,56 @@
+// Ground-truth measures of a commanded rotation (issue 10), from a run's trace: the rotation
+// about the commanded axis, how far the axis itself has tilted, and the mean rate over the
+// first 2 pi. Until the metrics carry "rotation about the commanded axis" (core/trace/metrics)
+// they are computed here.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/trace/trace_table.h"
+
+namespace inhand::testing {
+
+struct RotationMeasure {
+  double about_axis = 0.0;  // cumulative true rotation about the commanded axis [rad]
+  double max_drift = 0.0;   // largest tilt of the commanded axis since release [rad]
+  double start = -1.0;      // the gait's first action [s]
+  double full_turn = -1.0;  // when 2 pi about the axis was reached [s], -1 never
+  double rate = 0.0;        // 2 pi / (full_turn - start) [rad/s]
+};
+
+inline RotationMeasure MeasureRotation(const std::string& trace, Eigen::Vector3d axis) {
+  axis.normalize();
+  const TraceTable t = TraceTable::ReadCsv(trace);
+  const auto& time = t.time();
+  const auto& holding = t.Column("human/holding");
+  const auto& state = t.Column("task/state");
+  const auto& qw = t.Column("obj/true/quat/w");
+  const auto& qx = t.Column("obj/true/quat/x");
+  const auto& qy = t.Column("obj/true/quat/y");
+  const auto& qz = t.Column("obj/true/quat/z");
+  const auto& cx = t.Column("obj/true/cum_rot/x");
+  const auto& cy = t.Column("obj/true/cum_rot/y");
+  const auto& cz = t.Column("obj/true/cum_rot/z");
+  RotationMeasure m;
+  bool released = false;
+  Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (holding[i] > 0.5) continue;
+    const Eigen::Quaterniond q(qw[i], qx[i], qy[i], qz[i]);
+    if (!released) q0 = q;
+    released = true;
+    // the palm-frame rotation since release carries the axis off itself by its swing angle
+    const Eigen::Vector3d moved = (q * q0.conjugate()) * axis;
+    m.max_drift = std::max(m.max_drift, std::acos(std::clamp(moved.dot(axis), -1.0, 1.0)));
+    m.about_axis = Eigen::Vector3d(cx[i], cy[i], cz[i]).dot(axis);
+    if (m.start < 0 && state[i] > 0) m.start = time[i];
+    if (m.full_turn < 0 && m.about_axis >= 2 * M_PI) m.full_turn = time[i];
+  }
+  if (m.full_turn > m.start && m.start >= 0) m.rate = 2 * M_PI / (m.full_turn - m.start);
+  return m;
+}
+
+}  // namespace inhand::testing
