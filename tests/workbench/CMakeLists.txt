@@ -17,7 +17,7 @@ target_compile_definitions(workbench_long_tests PRIVATE
   INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}"
   INHAND_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   INHAND_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-gtest_discover_tests(workbench_long_tests PROPERTIES LABELS "workbench;long" TIMEOUT 600
+gtest_discover_tests(workbench_long_tests PROPERTIES LABELS long TIMEOUT 600
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # the command line as a user types it
