@@ -1,98 +1,389 @@
 #include "app/video_sink.h"
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstring>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <fstream>
+#include <future>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/sim/scene_builder.h"
-#include "core/trace/trace_table.h"
+#include "core/task/phases.h"
 #include "render/gl_context.h"
-#include "render/overlay.h"
-#include "render/scene_renderer.h"
+#include "render/storyboard.h"
 #include "render/video_writer.h"
 
 namespace inhand::app {
 namespace fs = std::filesystem;
 namespace {
 
+constexpr int kStoryWidth = 320, kStoryHeight = 240;  // storyboard tile size [px]
+constexpr size_t kStoryMaxTiles = 30;
+constexpr size_t kSnapshots = 4;     // mjData copies in flight between the run and the renderer
+constexpr double kLabelLift = 0.02;  // finger labels sit this far out from the tip centre [m]
+
 std::array<float, 4> RoleColor(FingerRole r) {
   switch (r) {
     case FingerRole::kGrip:
-      return {0.15f, 0.45f, 0.85f, 1.f};
+      return overlay_colors::kGrip;
     case FingerRole::kExplore:
-      return {0.95f, 0.65f, 0.1f, 1.f};
+      return overlay_colors::kExplore;
     default:
-      return {0.35f, 0.37f, 0.4f, 1.f};
+      return overlay_colors::kFree;
   }
 }
 
-void ColorPads(const mjModel* m, const std::array<FingerRole, kNumFingers>& roles, Overlay* o) {
+Vec3 TipCentre(const mjModel* m, const mjData* d, Finger f) {
+  const int tip = mj_name2id(m, mjOBJ_BODY, sim::SceneNames::TipBody(f).c_str());
+  return tip < 0 ? Vec3::Zero()
+                 : Vec3(d->xpos[3 * tip], d->xpos[3 * tip + 1], d->xpos[3 * tip + 2]);
+}
+
+// pads coloured by role, T/F/M/R labels, object (and target) frames, HUD, arrow scale
+Overlay BaseOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
+                    const std::array<FingerRole, kNumFingers>& roles, const Pose& object,
+                    const Pose* target, std::vector<std::string> hud) {
+  Overlay o;
+  o.force_scale = out.force_scale;
+  o.min_arrow_length = out.min_arrow_length;
   for (Finger f : kAllFingers) {
     const int g = mj_name2id(m, mjOBJ_GEOM, sim::SceneNames::TipPad(f).c_str());
-    if (g >= 0) o->geom_colors.push_back({g, RoleColor(roles[Index(f)])});
+    if (g >= 0) o.geom_colors.push_back({g, RoleColor(roles[Index(f)])});
+    // beside the tip, on the side away from the object
+    const Vec3 tip = TipCentre(m, d, f), away = tip - object.translation();
+    o.labels.push_back({tip + kLabelLift * (away.norm() > 1e-6 ? away.normalized() : Vec3::UnitZ()),
+                        std::string(1, Letter(f))});
   }
+  o.object = {true, object.translation(), Quat(object.linear())};
+  if (target) o.target = {true, target->translation(), Quat(target->linear())};
+  o.hud = std::move(hud);
+  return o;
 }
 
+// Renders and encodes on its own thread. The run hands over a copy of mjData per frame
+// (mj_copyData into one of a few preallocated copies) with the overlay already computed; the
+// GL context, renderer and writer live on the render thread, where they are made and freed.
 class LiveVideo final : public FrameSink {
  public:
   LiveVideo(const sim::World& world, const scenario::Scenario& s, const std::string& out_dir)
-      : renderer_(world.model(),
-                  {s.outputs.width, s.outputs.height, s.outputs.camera, s.outputs.fps}),
-        writer_((fs::path(out_dir) / "video.mp4").string(), s.outputs.width, s.outputs.height,
-                s.outputs.fps, Options(s, out_dir)),
-        overlays_(s.outputs.overlays) {}
+      : model_(world.model()), out_(s.outputs), out_dir_(out_dir), name_(s.name) {
+    for (size_t i = 0; i < kSnapshots; ++i) free_.push_back(mj_makeData(model_));
+    std::promise<void> ready;
+    auto started = ready.get_future();
+    thread_ = std::thread([this, &s, &ready] { Loop(s, &ready); });
+    try {
+      started.get();  // a GL or encoder failure is thrown here, before the run starts
+    } catch (...) {
+      thread_.join();
+      FreeData();
+      throw;
+    }
+  }
+
+  ~LiveVideo() override {
+    if (thread_.joinable()) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        closing_ = true;
+      }
+      cv_.notify_all();
+      thread_.join();
+    }
+    FreeData();
+  }
 
   void OnFrame(const FrameContext& f) override {
-    Overlay o;
-    if (overlays_) {
-      const mjModel* m = f.world.model();
-      const mjData* d = f.world.data();
-      const int obj = mj_name2id(m, mjOBJ_GEOM, sim::SceneNames::kObjectGeom);
-      // true contact forces on the object, world frame
-      for (int i = 0; i < d->ncon; ++i) {
-        const mjContact& c = d->contact[i];
-        if (c.geom1 != obj && c.geom2 != obj) continue;
-        mjtNum local[6], world[3];
-        mj_contactForce(m, d, i, local);
-        mju_rotVecMatT(world, local, c.frame);            // contact frame -> world
-        const double sign = c.geom2 == obj ? 1.0 : -1.0;  // force of geom1 on geom2
-        o.contacts.push_back(
-            {Vec3(c.pos[0], c.pos[1], c.pos[2]), sign * Vec3(world[0], world[1], world[2])});
-      }
-      std::array<FingerRole, kNumFingers> roles;
-      for (int i = 0; i < kNumFingers; ++i) roles[i] = f.command.finger[i].role;
-      ColorPads(m, roles, &o);
-      o.object = {true, f.truth.object.translation(), Quat(f.truth.object.linear())};
-      if (f.command.target_valid)
-        o.target = {true, f.command.target.translation(), Quat(f.command.target.linear())};
-      o.hud.push_back(f.hud);
+    std::array<FingerRole, kNumFingers> roles;
+    for (int i = 0; i < kNumFingers; ++i) roles[i] = f.command.finger[i].role;
+    Job job;
+    if (out_.overlays)
+      job.overlay = LiveOverlay(model_, f.world.data(), out_, roles, f.truth.object,
+                                f.command.target_valid ? &f.command.target : nullptr, {f.hud});
+    // a storyboard tile where the phase, the regrasp state or the human's hold changes
+    const int key = f.command.task_phase * 100 + f.command.task_state * 2 + f.truth.human_holding;
+    if (out_.storyboard && key != story_key_) {
+      story_key_ = key;
+      job.story = StoryCaption(f.truth.t, f.command.task_phase, f.command.task_state,
+                               f.truth.human_holding);
     }
-    renderer_.Render(f.world.data(), o, &frame_);
-    writer_.Push(frame_);
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait(lock, [&] { return !free_.empty() || !error_.empty(); });
+    if (!error_.empty()) throw std::runtime_error("video: " + error_);
+    job.data = free_.back();
+    free_.pop_back();
+    lock.unlock();
+    mj_copyData(job.data, model_, f.world.data());
+    lock.lock();
+    jobs_.push_back(std::move(job));
+    lock.unlock();
+    cv_.notify_all();
   }
 
   std::vector<std::string> Close() override {
-    writer_.Close();
-    return {writer_.path()};
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      closing_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    if (!error_.empty()) throw std::runtime_error("video: " + error_);
+    std::vector<std::string> files = {video_path_};
+    if (!story_.empty()) {
+      const fs::path dir = fs::path(out_dir_) / "figures";
+      fs::create_directories(dir);
+      const std::string path = (dir / "storyboard.png").string();
+      WriteStoryboard(ThinTiles(std::move(story_), kStoryMaxTiles), "Storyboard — " + name_, path);
+      files.push_back(path);
+    }
+    return files;
   }
 
  private:
-  static VideoOptions Options(const scenario::Scenario& s, const std::string& out_dir) {
-    VideoOptions v;
-    if (s.outputs.frames_png) v.png_dir = (fs::path(out_dir) / "frames").string();
-    return v;
+  struct Job {
+    mjData* data = nullptr;
+    Overlay overlay;
+    std::string story;  // non-empty: keep this frame as a storyboard tile with this caption
+  };
+
+  void Loop(const scenario::Scenario& s, std::promise<void>* ready) {
+    std::unique_ptr<GlContext> gl;
+    std::unique_ptr<SceneRenderer> renderer;
+    std::unique_ptr<VideoWriter> writer;
+    try {
+      gl = std::make_unique<GlContext>();
+      renderer = std::make_unique<SceneRenderer>(model_, RenderOptionsOf(s));
+      VideoOptions v;
+      if (out_.frames_png) v.png_dir = (fs::path(out_dir_) / "frames").string();
+      writer = std::make_unique<VideoWriter>((fs::path(out_dir_) / "video.mp4").string(),
+                                             out_.width, out_.height, out_.fps, v);
+      video_path_ = writer->path();
+    } catch (...) {
+      ready->set_exception(std::current_exception());
+      return;
+    }
+    ready->set_value();
+    Frame frame;
+    try {
+      for (;;) {
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [&] { return !jobs_.empty() || closing_; });
+        if (jobs_.empty()) break;
+        Job job = std::move(jobs_.front());
+        jobs_.pop_front();
+        lock.unlock();
+        renderer->Render(job.data, job.overlay, &frame);
+        lock.lock();
+        free_.push_back(job.data);
+        lock.unlock();
+        cv_.notify_all();
+        if (!job.story.empty()) story_.push_back(Tile(frame, job.story));
+        writer->Push(frame);
+      }
+      writer->Close();
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mu_);
+      error_ = e.what();
+      cv_.notify_all();
+    }
+    // the GL objects go on the thread their context is current on
+    renderer.reset();
+    gl.reset();
   }
-  GlContext gl_;  // first: the renderer needs it current
-  SceneRenderer renderer_;
-  VideoWriter writer_;
-  Frame frame_;
-  bool overlays_;
+
+  static StoryboardTile Tile(const Frame& f, const std::string& caption) {
+    // nearest-neighbour downscale to the tile size
+    StoryboardTile t{kStoryWidth, kStoryHeight, {}, caption};
+    t.rgb.resize(3 * kStoryWidth * kStoryHeight);
+    for (int y = 0; y < kStoryHeight; ++y)
+      for (int x = 0; x < kStoryWidth; ++x) {
+        const int sx = x * f.width / kStoryWidth, sy = y * f.height / kStoryHeight;
+        std::memcpy(&t.rgb[3 * (y * kStoryWidth + x)], &f.rgb[3 * (sy * f.width + sx)], 3);
+      }
+    return t;
+  }
+
+  void FreeData() {
+    for (mjData* d : free_) mj_deleteData(d);
+    for (Job& j : jobs_) mj_deleteData(j.data);
+    free_.clear();
+    jobs_.clear();
+  }
+
+  const mjModel* model_;
+  scenario::OutputSpec out_;
+  std::string out_dir_, name_, video_path_;
+  int story_key_ = -1;
+  std::vector<StoryboardTile> story_;  // render thread only until it is joined
+
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::vector<mjData*> free_;
+  std::deque<Job> jobs_;
+  bool closing_ = false;
+  std::string error_;
+  std::thread thread_;
 };
 
+// appends a replay to the run's manifest.json (left alone if the run has none)
+void RecordReplay(const fs::path& run, const nlohmann::ordered_json& entry) {
+  const fs::path path = run / "manifest.json";
+  std::ifstream in(path);
+  if (!in) return;
+  nlohmann::ordered_json m = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (m.is_discarded()) return;
+  m["replays"].push_back(entry);
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << m.dump(2) << "\n";
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
 }  // namespace
+
+RenderOptions RenderOptionsOf(const scenario::Scenario& s) {
+  RenderOptions o;
+  o.width = s.outputs.width;
+  o.height = s.outputs.height;
+  o.camera = s.outputs.camera;
+  o.fps = s.outputs.fps;
+  o.free_lookat = s.object.position;
+  return o;
+}
+
+Overlay LiveOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
+                    const std::array<FingerRole, kNumFingers>& roles, const Pose& object,
+                    const Pose* target, std::vector<std::string> hud) {
+  Overlay o = BaseOverlay(m, d, out, roles, object, target, std::move(hud));
+  const int obj = mj_name2id(m, mjOBJ_GEOM, sim::SceneNames::kObjectGeom);
+  // true contact forces on the object, world frame
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.geom1 != obj && c.geom2 != obj) continue;
+    mjtNum local[6], world[3];
+    mj_contactForce(m, d, i, local);
+    mju_rotVecMatT(world, local, c.frame);            // contact frame -> world
+    const double sign = c.geom2 == obj ? 1.0 : -1.0;  // force of geom1 on geom2
+    o.contacts.push_back(
+        {Vec3(c.pos[0], c.pos[1], c.pos[2]), sign * Vec3(world[0], world[1], world[2])});
+  }
+  return o;
+}
 
 std::unique_ptr<FrameSink> MakeVideoSink(const sim::World& world, const scenario::Scenario& s,
                                          const std::string& out_dir) {
   return std::make_unique<LiveVideo>(world, s, out_dir);
+}
+
+std::string StoryCaption(double t, int phase, int state, bool holding) {
+  char buf[128];
+  std::snprintf(buf, sizeof(buf), "t = %.2f s%s\n%s%s", t, holding ? "  (human holds)" : "",
+                std::string(PhaseName(phase)).c_str(),
+                state > 0 ? ("  S" + std::to_string(state)).c_str() : "");
+  return buf;
+}
+
+TraceReplay::TraceReplay(const TraceTable& trace) : trace_(trace) {
+  for (int k = 0; k < kNumJoints; ++k)
+    q_[k] = Col(std::string("joint/") + kFingerLetter[k / kJointsPerFinger] +
+                std::to_string(k % kJointsPerFinger) + "/q");
+  const char* pose[7] = {"obj/true/pos/x",  "obj/true/pos/y",  "obj/true/pos/z", "obj/true/quat/w",
+                         "obj/true/quat/x", "obj/true/quat/y", "obj/true/quat/z"};
+  for (int k = 0; k < 7; ++k) pose_[k] = Col(pose[k]);
+}
+
+const std::vector<double>* TraceReplay::Col(const std::string& name) const {
+  return &trace_.Column(name);
+}
+
+Pose TraceReplay::ObjectPose(size_t i) const {
+  Pose obj = Pose::Identity();
+  obj.translation() = Vec3((*pose_[0])[i], (*pose_[1])[i], (*pose_[2])[i]);
+  obj.linear() = Quat((*pose_[3])[i], (*pose_[4])[i], (*pose_[5])[i], (*pose_[6])[i])
+                     .normalized()
+                     .toRotationMatrix();
+  return obj;
+}
+
+size_t TraceReplay::RowAt(double t) const {
+  const auto& time = trace_.time();
+  const auto it = std::upper_bound(time.begin(), time.end(), t + 1e-12);
+  return it == time.begin() ? 0 : static_cast<size_t>(it - time.begin()) - 1;
+}
+
+void TraceReplay::Apply(size_t i, sim::World* world) const {
+  JointVector qv;
+  for (int k = 0; k < kNumJoints; ++k) qv[k] = (*q_[k])[i];
+  world->SetState(qv, ObjectPose(i));
+}
+
+Overlay TraceReplay::OverlayAt(size_t i, const sim::World& world,
+                               const scenario::OutputSpec& out) const {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  std::array<FingerRole, kNumFingers> roles;
+  for (Finger f : kAllFingers)
+    roles[Index(f)] = static_cast<FingerRole>(
+        std::lround(trace_.Column(std::string("finger/") + Letter(f) + "/role")[i]));
+  const Pose obj = ObjectPose(i);
+  Pose target = Pose::Identity();
+  const bool has_target = trace_.Has("obj/target/pos/x") && trace_.Has("task/motion_active") &&
+                          trace_.Column("task/motion_active")[i] > 0.5;
+  if (has_target) {
+    target.translation() =
+        Vec3(trace_.Column("obj/target/pos/x")[i], trace_.Column("obj/target/pos/y")[i],
+             trace_.Column("obj/target/pos/z")[i]);
+    target.linear() =
+        Quat(trace_.Column("obj/target/quat/w")[i], trace_.Column("obj/target/quat/x")[i],
+             trace_.Column("obj/target/quat/y")[i], trace_.Column("obj/target/quat/z")[i])
+            .normalized()
+            .toRotationMatrix();
+  }
+  Overlay o = BaseOverlay(m, d, out, roles, obj, has_target ? &target : nullptr, Hud(i));
+  for (Finger f : kAllFingers) {
+    const std::string p = std::string("finger/") + Letter(f) + "/";
+    const double fn = trace_.Column(p + "force_true")[i];
+    if (!(fn > 0)) continue;
+    // the trace keeps force magnitudes: along the pad's normal (tip centre to point)
+    const Vec3 pt(trace_.Column(p + "point_true/x")[i], trace_.Column(p + "point_true/y")[i],
+                  trace_.Column(p + "point_true/z")[i]);
+    o.contacts.push_back({pt, fn * (pt - TipCentre(m, d, f)).normalized()});
+  }
+  return o;
+}
+
+int TraceReplay::StoryKey(size_t i) const {
+  auto at = [&](const char* c) {
+    return trace_.Has(c) ? static_cast<int>(std::lround(trace_.Column(c)[i])) : 0;
+  };
+  return at("task/phase") * 100 + at("task/state") * 2 + at("human/holding");
+}
+
+std::vector<std::string> TraceReplay::Hud(size_t i) const {
+  auto at = [&](const std::string& c) {
+    return trace_.Has(c) ? static_cast<int>(std::lround(trace_.Column(c)[i])) : 0;
+  };
+  char line[160];
+  const int state = at("task/state");
+  std::snprintf(line, sizeof(line), "t = %.2f s   %s%s%s   (replay)", trace_.time()[i],
+                std::string(PhaseName(at("task/phase"))).c_str(), state > 0 ? "  S" : "",
+                state > 0 ? std::to_string(state).c_str() : "");
+  std::string fingers;
+  for (Finger f : kAllFingers) {
+    const std::string p = std::string("finger/") + Letter(f) + "/";
+    fingers += std::string(fingers.empty() ? "" : "   ") + Letter(f) + " " +
+               std::string(RoleName(static_cast<FingerRole>(at(p + "role")))) + "/" +
+               std::string(PrimitiveName(at(p + "primitive")));
+  }
+  return {line, fingers};
 }
 
 int RenderRun(const RenderArgs& a) {
@@ -108,64 +399,38 @@ int RenderRun(const RenderArgs& a) {
   if (s.outputs.width % 2 || s.outputs.height % 2)
     throw std::runtime_error("--width and --height must be even (H.264 yuv420p)");
   const TraceTable trace = TraceTable::ReadCsv((run / "trace.csv").string());
+  const TraceReplay replay(trace);
   sim::World world(s);
+  const auto t0 = std::chrono::steady_clock::now();
 
   GlContext gl;
-  SceneRenderer renderer(world.model(),
-                         {s.outputs.width, s.outputs.height, s.outputs.camera, s.outputs.fps});
+  SceneRenderer renderer(world.model(), RenderOptionsOf(s));
   const std::string out =
       a.out.empty() ? (run / ("video." + s.outputs.camera + ".mp4")).string() : a.out;
   VideoOptions vo;
   if (a.frames_png) vo.png_dir = (run / ("frames." + s.outputs.camera)).string();
   VideoWriter writer(out, s.outputs.width, s.outputs.height, s.outputs.fps, vo);
 
-  auto col = [&](const std::string& n) { return &trace.Column(n); };
-  std::array<const std::vector<double>*, kNumJoints> q;
-  for (int k = 0; k < kNumJoints; ++k)
-    q[k] = col(std::string("joint/") + kFingerLetter[k / 4] + std::to_string(k % 4) + "/q");
-  const auto* px = col("obj/true/pos/x");
-  const auto* py = col("obj/true/pos/y");
-  const auto* pz = col("obj/true/pos/z");
-  const auto* qw = col("obj/true/quat/w");
-  const auto* qx = col("obj/true/quat/x");
-  const auto* qy = col("obj/true/quat/y");
-  const auto* qz = col("obj/true/quat/z");
   FrameClock clock(s.outputs.fps);
   Frame frame;
-  for (size_t i = 0; i < trace.rows(); ++i) {
-    if (!clock.Due(trace.time()[i])) continue;
-    JointVector qv;
-    for (int k = 0; k < kNumJoints; ++k) qv[k] = (*q[k])[i];
-    Pose obj = Pose::Identity();
-    obj.translation() = Vec3((*px)[i], (*py)[i], (*pz)[i]);
-    obj.linear() = Quat((*qw)[i], (*qx)[i], (*qy)[i], (*qz)[i]).normalized().toRotationMatrix();
-    world.SetState(qv, obj);
-    Overlay o;
-    if (s.outputs.overlays) {
-      std::array<FingerRole, kNumFingers> roles;
-      for (Finger f : kAllFingers) {
-        const std::string p = std::string("finger/") + Letter(f) + "/";
-        roles[Index(f)] = static_cast<FingerRole>(std::lround(trace.Column(p + "role")[i]));
-        const double fn = trace.Column(p + "force_true")[i];
-        if (fn <= 0) continue;
-        // the trace keeps force magnitudes; draw them along the pad's normal (tip centre to point)
-        const Vec3 pt(trace.Column(p + "point_true/x")[i], trace.Column(p + "point_true/y")[i],
-                      trace.Column(p + "point_true/z")[i]);
-        const mjData* d = world.data();
-        const int tip = mj_name2id(world.model(), mjOBJ_BODY, sim::SceneNames::TipBody(f).c_str());
-        const Vec3 centre(d->xpos[3 * tip], d->xpos[3 * tip + 1], d->xpos[3 * tip + 2]);
-        o.contacts.push_back({pt, fn * (pt - centre).normalized()});
-      }
-      ColorPads(world.model(), roles, &o);
-      o.object = {true, obj.translation(), Quat(obj.linear())};
-      char hud[96];
-      std::snprintf(hud, sizeof(hud), "t = %.2f s   (replay)", trace.time()[i]);
-      o.hud.push_back(hud);
-    }
+  for (size_t i = 0; i < replay.rows(); ++i) {
+    if (!clock.Due(replay.time()[i])) continue;
+    replay.Apply(i, &world);
+    const Overlay o = s.outputs.overlays ? replay.OverlayAt(i, world, s.outputs) : Overlay{};
     renderer.Render(world.data(), o, &frame);
     writer.Push(frame);
   }
   writer.Close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::ordered_json entry;
+  entry["file"] = fs::relative(out, run).string();
+  entry["camera"] = s.outputs.camera;
+  entry["width"] = s.outputs.width;
+  entry["height"] = s.outputs.height;
+  entry["fps"] = s.outputs.fps;
+  entry["frames"] = writer.frames_written();
+  entry["wall_seconds"] = wall;
+  RecordReplay(run, entry);
   std::printf("wrote %s (%d frames, %dx%d, camera %s)\n", out.c_str(), writer.frames_written(),
               s.outputs.width, s.outputs.height, s.outputs.camera.c_str());
   return 0;

@@ -1,21 +1,81 @@
 #include "render/scene_renderer.h"
 
+#include <GL/gl.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace inhand {
 namespace {
 
 constexpr int kOverlayGeomBudget = 1000;
-constexpr double kContactRadius = 0.004;  // [m]
-constexpr double kArrowWidth = 0.003;     // [m]
-constexpr double kFrameArrowWidth = 0.0025;
-constexpr float kContactRgba[4] = {1.0f, 0.85f, 0.1f, 1.0f};
-constexpr float kForceRgba[4] = {1.0f, 0.45f, 0.05f, 1.0f};
+constexpr double kFrameArrowWidth = 0.0025;  // [m]
+// screen-space sizes of the on-top overlay [px at 480 rows; scaled with the viewport height]
+constexpr double kShaftHalfWidth = 2.6, kHeadHalfWidth = 7.0, kHeadLength = 11.0;
+constexpr double kOutline = 1.5, kDotRadius = 4.0;
+
+void Color(const std::array<float, 4>& c) { glColor4f(c[0], c[1], c[2], c[3]); }
+
+void Disc(double x, double y, double r) {
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex2d(x, y);
+  for (int k = 0; k <= 16; ++k)
+    glVertex2d(x + r * std::cos(k * M_PI / 8), y + r * std::sin(k * M_PI / 8));
+  glEnd();
+}
+
+// an arrow from (x0, y0) to (x1, y1) in pixels, grown by `grow` on every side (for the outline)
+void Arrow2d(double x0, double y0, double x1, double y1, double scale, double grow) {
+  const double dx = x1 - x0, dy = y1 - y0, len = std::hypot(dx, dy);
+  if (len < 1e-6) return;
+  const double ux = dx / len, uy = dy / len, nx = -uy, ny = ux;
+  const double head = std::min(kHeadLength * scale, 0.45 * len);
+  const double sw = kShaftHalfWidth * scale + grow, hw = kHeadHalfWidth * scale + grow;
+  const double bx = x0 - grow * ux, by = y0 - grow * uy;          // tail
+  const double hx = x1 - head * ux, hy = y1 - head * uy;          // head base
+  const double tx = x1 + 2 * grow * ux, ty = y1 + 2 * grow * uy;  // tip
+  glBegin(GL_QUADS);
+  glVertex2d(bx + sw * nx, by + sw * ny);
+  glVertex2d(bx - sw * nx, by - sw * ny);
+  glVertex2d(hx - sw * nx, hy - sw * ny);
+  glVertex2d(hx + sw * nx, hy + sw * ny);
+  glEnd();
+  glBegin(GL_TRIANGLES);
+  glVertex2d(hx + hw * nx, hy + hw * ny);
+  glVertex2d(hx - hw * nx, hy - hw * ny);
+  glVertex2d(tx, ty);
+  glEnd();
+}
 
 }  // namespace
+
+void WritePng(const Frame& frame, const std::string& path) {
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<uint8_t*>(frame.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, bgr);
+  } catch (const cv::Exception&) {
+  }
+  if (!ok) throw std::runtime_error(path + ": cannot write PNG");
+}
+
+Frame ReadPng(const std::string& path) {
+  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw std::runtime_error(path + ": cannot read image");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  Frame f;
+  f.width = rgb.cols;
+  f.height = rgb.rows;
+  f.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+  return f;
+}
 
 FrameClock::FrameClock(double fps) : period_(1.0 / fps) {
   if (!(fps > 0.0)) throw std::invalid_argument("frame rate must be positive");
@@ -38,51 +98,55 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderOptions& options)
   if (options.font_scale < 50 || options.font_scale > 300 || options.font_scale % 50)
     throw std::invalid_argument("SceneRenderer: font_scale must be one of 50, 100, ..., 300");
   const int offw = model->vis.global.offwidth, offh = model->vis.global.offheight;
-  if (offw < options.width || offh < options.height)
+  if (options.surface == Surface::kOffscreen && (offw < options.width || offh < options.height))
     throw std::runtime_error(
         "SceneRenderer: the model's offscreen buffer is " + std::to_string(offw) + "x" +
         std::to_string(offh) + ", smaller than the " + std::to_string(options.width) + "x" +
         std::to_string(options.height) + " frame; set <visual><global offwidth=\"" +
         std::to_string(options.width) + "\" offheight=\"" + std::to_string(options.height) +
         "\"/></visual> in the model");
-
-  // camera: a named model camera, or a free one facing the palm (+x) from slightly above
-  mjv_defaultCamera(&camera_);
-  if (options.camera.empty()) {
-    mjv_defaultFreeCamera(model, &camera_);
-    camera_.azimuth = 180.0;
-    camera_.elevation = -20.0;
-  } else {
-    const int id = mj_name2id(model, mjOBJ_CAMERA, options.camera.c_str());
-    if (id < 0) {
-      std::string names;
-      for (int i = 0; i < model->ncam; ++i)
-        names += std::string(i ? ", " : "") + mj_id2name(model, mjOBJ_CAMERA, i);
-      throw std::runtime_error("SceneRenderer: no camera '" + options.camera +
-                               "' in the model (cameras: " + (names.empty() ? "none" : names) +
-                               ")");
-    }
-    camera_.type = mjCAMERA_FIXED;
-    camera_.fixedcamid = id;
-  }
+  SetCamera(options.camera);
 
   mjv_defaultOption(&vis_options_);
   mjv_defaultScene(&scene_);
   mjr_defaultContext(&context_);
   mjv_makeScene(model, &scene_, 2 * model->ngeom + kOverlayGeomBudget);
   mjr_makeContext(model, &context_, options.font_scale);
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  if (context_.currentBuffer != mjFB_OFFSCREEN) {
+  const int buffer = options.surface == Surface::kOffscreen ? mjFB_OFFSCREEN : mjFB_WINDOW;
+  mjr_setBuffer(buffer, &context_);
+  if (context_.currentBuffer != buffer) {
     mjr_freeContext(&context_);
     mjv_freeScene(&scene_);
-    throw std::runtime_error("SceneRenderer: the GL context has no offscreen framebuffer");
+    throw std::runtime_error(std::string("SceneRenderer: the GL context has no ") +
+                             (buffer == mjFB_OFFSCREEN ? "offscreen" : "window") + " framebuffer");
   }
-  bottom_up_.resize(3 * static_cast<size_t>(options.width) * options.height);
 }
 
 SceneRenderer::~SceneRenderer() {
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
+}
+
+void SceneRenderer::SetCamera(const std::string& name) {
+  mjv_defaultCamera(&camera_);
+  if (name.empty()) {
+    camera_.type = mjCAMERA_FREE;
+    for (int k = 0; k < 3; ++k) camera_.lookat[k] = options_.free_lookat[k];
+    camera_.distance = options_.free_distance;
+    camera_.azimuth = options_.free_azimuth;
+    camera_.elevation = options_.free_elevation;
+    return;
+  }
+  const int id = mj_name2id(model_, mjOBJ_CAMERA, name.c_str());
+  if (id < 0) {
+    std::string names;
+    for (int i = 0; i < model_->ncam; ++i)
+      names += std::string(i ? ", " : "") + mj_id2name(model_, mjOBJ_CAMERA, i);
+    throw std::runtime_error("SceneRenderer: no camera '" + name +
+                             "' in the model (cameras: " + (names.empty() ? "none" : names) + ")");
+  }
+  camera_.type = mjCAMERA_FIXED;
+  camera_.fixedcamid = id;
 }
 
 mjvGeom* SceneRenderer::NewGeom() {
@@ -99,25 +163,6 @@ mjvGeom* SceneRenderer::NewGeom() {
 }
 
 void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
-  auto arrow = [&](const Vec3& a, const Vec3& b, double width, const float rgba[4]) {
-    mjvGeom* g = NewGeom();
-    std::memcpy(g->rgba, rgba, sizeof(g->rgba));
-    g->transparent = rgba[3] < 1.0f;
-    mjv_makeConnector(g, mjGEOM_ARROW, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
-  };
-
-  // contacts: a sphere at the point, an arrow along the force on the object
-  for (const OverlayContact& c : overlay.contacts) {
-    mjvGeom* g = NewGeom();
-    const mjtNum size[3] = {kContactRadius, kContactRadius, kContactRadius};
-    const mjtNum pos[3] = {c.position.x(), c.position.y(), c.position.z()};
-    mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, kContactRgba);
-    g->category = mjCAT_DECOR;
-    // the arrow ends at the point, so a push on the object stays outside it
-    const Vec3 tail = c.position - overlay.force_scale * c.force;
-    if ((tail - c.position).norm() > 1e-4) arrow(tail, c.position, kArrowWidth, kForceRgba);
-  }
-
   // object frames: x red, y green, z blue; the target paler and see-through
   auto frame = [&](const OverlayFrame& f, float shade, float alpha) {
     if (!f.valid) return;
@@ -125,15 +170,99 @@ void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
     for (int k = 0; k < 3; ++k) {
       float rgba[4] = {shade, shade, shade, alpha};
       rgba[k] = 1.0f;
-      arrow(f.position, f.position + overlay.frame_length * r.col(k), kFrameArrowWidth, rgba);
+      const Vec3 a = f.position, b = f.position + overlay.frame_length * r.col(k);
+      mjvGeom* g = NewGeom();
+      std::memcpy(g->rgba, rgba, sizeof(g->rgba));
+      g->transparent = alpha < 1.0f;
+      mjv_makeConnector(g, mjGEOM_ARROW, kFrameArrowWidth, a.x(), a.y(), a.z(), b.x(), b.y(),
+                        b.z());
     }
   };
   frame(overlay.object, 0.1f, 1.0f);
   frame(overlay.target, 0.6f, 0.6f);
 }
 
-void SceneRenderer::Render(const mjData* d, const Overlay& overlay, Frame* frame) {
-  const mjrRect viewport = {0, 0, options_.width, options_.height};
+bool SceneRenderer::Project(const Vec3& p, const mjrRect& vp, double* x, double* y) const {
+  mjvGLCamera cam = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
+  const Vec3 pos(cam.pos[0], cam.pos[1], cam.pos[2]);
+  const Vec3 fwd = Vec3(cam.forward[0], cam.forward[1], cam.forward[2]).normalized();
+  const Vec3 up = Vec3(cam.up[0], cam.up[1], cam.up[2]).normalized();
+  const Vec3 right = fwd.cross(up);
+  const Vec3 v = p - pos;
+  const double depth = v.dot(fwd);
+  if (depth <= cam.frustum_near) return false;
+  // mjr_render's frustum: left/right from the aspect ratio around frustum_center
+  const double xn = cam.frustum_near * v.dot(right) / depth;
+  const double yn = cam.frustum_near * v.dot(up) / depth;
+  const double half_w =
+      0.5 * vp.width / static_cast<double>(vp.height) * (cam.frustum_top - cam.frustum_bottom);
+  *x = vp.left + (xn - (cam.frustum_center - half_w)) / (2 * half_w) * vp.width;
+  *y = vp.bottom + (yn - cam.frustum_bottom) / (cam.frustum_top - cam.frustum_bottom) * vp.height;
+  return true;
+}
+
+// contact dots, force arrows and labels in screen space over the finished scene
+void SceneRenderer::DrawOnTop(const Overlay& overlay, const mjrRect& vp) {
+  const double scale = vp.height / 480.0;
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glViewport(vp.left, vp.bottom, vp.width, vp.height);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glOrtho(vp.left, vp.left + vp.width, vp.bottom, vp.bottom + vp.height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  for (GLenum cap : {GL_DEPTH_TEST, GL_LIGHTING, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_CULL_FACE,
+                     GL_FOG, GL_STENCIL_TEST, GL_BLEND, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+                     GL_TEXTURE_GEN_R, GL_COLOR_MATERIAL})
+    glDisable(cap);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+  struct Screen {
+    double x0, y0, x1, y1;
+    bool arrow;
+  };
+  std::vector<Screen> marks;
+  for (const OverlayContact& c : overlay.contacts) {
+    Screen s{};
+    if (!Project(c.position, vp, &s.x0, &s.y0)) continue;
+    const double f = c.force.norm();
+    s.arrow = f > 1e-6;
+    if (s.arrow) {
+      const double len = std::max(overlay.force_scale * f, overlay.min_arrow_length);
+      if (!Project(c.position + len / f * c.force, vp, &s.x1, &s.y1)) s.arrow = false;
+    }
+    marks.push_back(s);
+  }
+  // dark outlines first, then the colours, so overlapping arrows stay readable
+  glColor4f(0.05f, 0.05f, 0.05f, 1.f);
+  for (const Screen& s : marks) {
+    if (s.arrow) Arrow2d(s.x0, s.y0, s.x1, s.y1, scale, kOutline * scale);
+    Disc(s.x0, s.y0, (kDotRadius + kOutline) * scale);
+  }
+  Color(overlay_colors::kForce);
+  for (const Screen& s : marks)
+    if (s.arrow) Arrow2d(s.x0, s.y0, s.x1, s.y1, scale, 0.0);
+  Color(overlay_colors::kContact);
+  for (const Screen& s : marks) Disc(s.x0, s.y0, kDotRadius * scale);
+
+  glMatrixMode(GL_MODELVIEW);
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glPopAttrib();
+
+  // labels: white with a shadow, a little up and right of the point
+  for (const OverlayLabel& l : overlay.labels) {
+    double x, y;
+    if (!Project(l.position, vp, &x, &y)) continue;
+    mjr_text(mjFONT_SHADOW, l.text.c_str(), &context_, static_cast<float>((x - vp.left) / vp.width),
+             static_cast<float>((y - vp.bottom) / vp.height), 1.f, 1.f, 1.f);
+  }
+}
+
+void SceneRenderer::Draw(const mjData* d, const Overlay& overlay, const mjrRect& viewport) {
   // mjv_updateScene writes only into d's scratch stack, which it restores
   mjv_updateScene(model_, const_cast<mjData*>(d), &vis_options_, nullptr, &camera_, mjCAT_ALL,
                   &scene_);
@@ -152,22 +281,31 @@ void SceneRenderer::Render(const mjData* d, const Overlay& overlay, Frame* frame
   }
   AddOverlayGeoms(overlay);
   mjr_render(viewport, &scene_, &context_);
+  DrawOnTop(overlay, viewport);
 
   if (!overlay.hud.empty()) {
     std::string text;
     for (const std::string& line : overlay.hud) text += (text.empty() ? "" : "\n") + line;
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &context_);
   }
+}
 
-  // read back (rows bottom-up) and flip
+void SceneRenderer::ReadPixels(const mjrRect& viewport, Frame* frame) {
+  bottom_up_.resize(3 * static_cast<size_t>(viewport.width) * viewport.height);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
-  frame->width = options_.width;
-  frame->height = options_.height;
-  const size_t row = 3 * static_cast<size_t>(options_.width);
-  frame->rgb.resize(row * options_.height);
-  for (int y = 0; y < options_.height; ++y)
-    std::memcpy(frame->rgb.data() + row * y, bottom_up_.data() + row * (options_.height - 1 - y),
+  frame->width = viewport.width;
+  frame->height = viewport.height;
+  const size_t row = 3 * static_cast<size_t>(viewport.width);
+  frame->rgb.resize(row * viewport.height);
+  for (int y = 0; y < viewport.height; ++y)
+    std::memcpy(frame->rgb.data() + row * y, bottom_up_.data() + row * (viewport.height - 1 - y),
                 row);
+}
+
+void SceneRenderer::Render(const mjData* d, const Overlay& overlay, Frame* frame) {
+  const mjrRect viewport = {0, 0, options_.width, options_.height};
+  Draw(d, overlay, viewport);
+  ReadPixels(viewport, frame);
 }
 
 }  // namespace inhand

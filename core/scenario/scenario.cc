@@ -404,6 +404,9 @@ void ReadOutputs(const Reader& r, const std::vector<CameraSpec>& cams, double du
   o->frames_png = r.Bool("frames_png", o->frames_png);
   o->figures = r.Bool("figures", o->figures);
   o->overlays = r.Bool("overlays", o->overlays);
+  o->force_scale = r.Double("force_scale", o->force_scale, Range::OpenClosed(0, 1));
+  o->min_arrow_length = r.Double("min_arrow_length", o->min_arrow_length, Range::Closed(0, 0.2));
+  o->storyboard = r.Bool("storyboard", o->storyboard);
   o->trace_decimation = r.Int("trace_decimation", o->trace_decimation, Range::Closed(1, 100000));
   r.Finish();
 }

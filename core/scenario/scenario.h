@@ -92,6 +92,9 @@ struct OutputSpec {
   bool frames_png = false;
   bool figures = true;
   bool overlays = true;
+  double force_scale = 0.02;        // force arrow length per newton in the video [m/N]
+  double min_arrow_length = 0.012;  // shortest arrow for a non-zero force [m]
+  bool storyboard = true;           // figures/storyboard.png with a video: a frame per state change
   int trace_decimation = 1;  // write every n-th control tick
 };
 

@@ -235,16 +235,19 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
               "rgba=\"0.25 0.27 0.3 1\" solref=\""
            << s.hand.pad_timeconst << " 1\" solimp=\"0.9 0.95 0.001\"/></default>\n";
   x.Line() << "<default class=\"object\"><geom contype=\"2\" conaffinity=\"1\" condim=\"3\" "
-              "rgba=\"0.85 0.55 0.2 1\" solref=\"0.004 1\"/></default>\n";
+              "rgba=\"1 1 1 1\" solref=\"0.004 1\"/></default>\n";
   --x.depth;
   x.Line() << "</default>\n";
   x.Line() << "<asset>\n";
   x.Line() << "  <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.92 0.92 0.92\" "
               "rgb2=\"0.82 0.82 0.82\" width=\"256\" height=\"256\"/>\n";
+  x.Line() << "  <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.62 0.66 0.72\" "
+              "rgb2=\"0.2 0.22 0.26\" width=\"64\" height=\"64\"/>\n";
   x.Line() << "  <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n";
-  // a checker on the object makes its rotation visible in the video
-  x.Line() << "  <texture name=\"object\" type=\"cube\" builtin=\"checker\" rgb1=\"0.9 0.6 0.2\" "
-              "rgb2=\"0.55 0.3 0.1\" width=\"64\" height=\"64\"/>\n";
+  // a high-contrast checker (cream and navy, neither a role colour nor the force magenta)
+  // makes the object's rotation visible in a 640x480 video
+  x.Line() << "  <texture name=\"object\" type=\"cube\" builtin=\"checker\" rgb1=\"0.95 0.93 0.85\" "
+              "rgb2=\"0.1 0.14 0.4\" width=\"64\" height=\"64\"/>\n";
   x.Line() << "  <material name=\"object\" texture=\"object\" texuniform=\"false\"/>\n";
   x.Line() << "</asset>\n";
   x.Line() << "<worldbody>\n";
