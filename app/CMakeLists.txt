@@ -6,8 +6,13 @@ target_link_libraries(inhand_workbench
 target_compile_definitions(inhand_workbench PRIVATE
   INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}" INHAND_VERSION="${PROJECT_VERSION}")
 
+# inhand_view: the GLFW window of `inhand view`
+find_package(glfw3 REQUIRED)
+add_library(inhand_view STATIC view.cc)
+target_link_libraries(inhand_view PUBLIC inhand_workbench CLI11::CLI11 PRIVATE glfw)
+
 add_executable(inhand main.cc)
-target_link_libraries(inhand PRIVATE inhand_workbench CLI11::CLI11)
+target_link_libraries(inhand PRIVATE inhand_workbench inhand_view CLI11::CLI11)
 
 # inhand_sweep: `inhand sweep` (a local pool of `inhand run` processes, Slurm / GNU parallel
 # job files) and its summary and HTML report

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/sweep.h"
+#include "app/view.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"inhand: in-hand manipulation of unknown objects, simulated (MuJoCo " +
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   render->add_flag("--frames", render_args.frames_png, "also write PNG frames");
 
   const inhand::app::SweepCommand sweep(cli);
+  const inhand::app::ViewCommand view(cli);
 
   try {
     cli.parse(argc, argv);
@@ -70,5 +72,6 @@ int main(int argc, char** argv) {
   if (*plot) return inhand::app::CmdPlot(plot_args);
   if (*render) return inhand::app::CmdRender(render_args);
   if (sweep.Selected()) return sweep.Run();
+  if (view.Selected()) return view.Run();
   return 2;
 }

@@ -228,7 +228,7 @@ void SceneRenderer::DrawOnTop(const Overlay& overlay, const mjrRect& vp) {
     Screen s{};
     if (!Project(c.position, vp, &s.x0, &s.y0)) continue;
     const double f = c.force.norm();
-    s.arrow = f > 1e-6;
+    s.arrow = overlay.force_arrows && f > 1e-6;
     if (s.arrow) {
       const double len = std::max(overlay.force_scale * f, overlay.min_arrow_length);
       if (!Project(c.position + len / f * c.force, vp, &s.x1, &s.y1)) s.arrow = false;
@@ -239,13 +239,14 @@ void SceneRenderer::DrawOnTop(const Overlay& overlay, const mjrRect& vp) {
   glColor4f(0.05f, 0.05f, 0.05f, 1.f);
   for (const Screen& s : marks) {
     if (s.arrow) Arrow2d(s.x0, s.y0, s.x1, s.y1, scale, kOutline * scale);
-    Disc(s.x0, s.y0, (kDotRadius + kOutline) * scale);
+    if (overlay.contact_points) Disc(s.x0, s.y0, (kDotRadius + kOutline) * scale);
   }
   Color(overlay_colors::kForce);
   for (const Screen& s : marks)
     if (s.arrow) Arrow2d(s.x0, s.y0, s.x1, s.y1, scale, 0.0);
   Color(overlay_colors::kContact);
-  for (const Screen& s : marks) Disc(s.x0, s.y0, kDotRadius * scale);
+  for (const Screen& s : marks)
+    if (overlay.contact_points) Disc(s.x0, s.y0, kDotRadius * scale);
 
   glMatrixMode(GL_MODELVIEW);
   glPopMatrix();

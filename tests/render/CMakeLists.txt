@@ -37,3 +37,11 @@ if(INHAND_BUILD_BENCHMARKS OR NOT DEFINED INHAND_BUILD_BENCHMARKS)
     endif()
   endif()
 endif()
+
+# the viewer in an Xvfb window (skipped with the reason where no X server starts)
+add_executable(render_view_test view_test.cc)
+target_link_libraries(render_view_test PRIVATE inhand_render GTest::gtest_main)
+add_dependencies(render_view_test inhand)
+target_compile_definitions(render_view_test PRIVATE
+  INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+gtest_discover_tests(render_view_test PROPERTIES LABELS "render;cli" TIMEOUT 300)
