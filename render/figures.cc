@@ -21,6 +21,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr char kAxisName[3] = {'x', 'y', 'z'};
 const Color kBlack{0.1, 0.1, 0.1};
 const Color kGrey{0.55, 0.55, 0.55};
+const Color kFeedbackBlue{0.15, 0.35, 0.9};  // the paper's Fig. 8b: noisy feedback
+const Color kNominalRed{0.85, 0.1, 0.1};     // and nominal
 const std::string kTimeLabel = "time [s]";
 
 // a run of rows over which a code column holds one value
@@ -86,8 +88,6 @@ Figure Stacked(std::string title, std::vector<Axes> axes, double row_height) {
   return f;
 }
 
-using Builder = std::string (*)(const TraceTable&, Figure*);  // returns "" or why skipped
-
 // a rotation-vector component plotted against a cumulative desired angle: the vector's angle
 // lives in (-pi, pi], so turning past pi flips it to -pi. Steps larger than pi between rows are
 // such flips and are taken out; `motion` (may be null) restarts the count where it changes.
@@ -107,7 +107,30 @@ std::vector<double> Unwrapped(const std::vector<double>& v, const std::vector<do
   return out;
 }
 
-std::string Fig8aRotation(const TraceTable& t, Figure* fig) {
+// the desired rotation summed over motions: des_rot restarts from 0 at each new motion_id
+// (a gait's cycles), so each motion adds its last value; between motions it holds
+std::vector<double> CumulativeDesired(const std::vector<double>& des,
+                                      const std::vector<double>& active,
+                                      const std::vector<double>& motion, int* motions) {
+  std::vector<double> out(des.size());
+  double offset = 0.0, last = 0.0, id = std::nan("");
+  *motions = 0;
+  for (size_t i = 0; i < des.size(); ++i) {
+    if (active[i] > 0.5) {
+      if (motion[i] != id) {
+        offset += last;
+        last = 0.0;
+        id = motion[i];
+        ++*motions;
+      }
+      last = des[i];
+    }
+    out[i] = offset + last;
+  }
+  return out;
+}
+
+std::string Fig8aRotation(const TraceTable& t, Figure* fig, const FigureOptions& o) {
   std::vector<std::string> need;
   for (char a : kAxisName) {
     need.push_back(std::string("obj/true/rel_rot/") + a);
@@ -129,44 +152,74 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig) {
   }
   if (axis < 0) return "the desired rotation is zero throughout";
   const char a = kAxisName[axis];
+  const double unit = o.degrees ? kRadToDeg : 1.0;
   Axes ax;
-  ax.title = std::string("rotation about the palm ") + a + " axis";
   ax.xlabel = kTimeLabel;
-  ax.ylabel = "rotation [deg]";
+  ax.ylabel = o.degrees ? "rotation [deg]" : "rotation [rad]";
   if (t.Has("task/motion_active"))
     ax.phases = PhasesOf(t, "task/motion_active", [](int) { return std::string("motion"); });
   for (Phase& ph : ax.phases) ph.color = kGrey;
-  ax.series.push_back(
-      Line(t, std::string("task/des_rot/") + a, "desired", kBlack, kRadToDeg, true));
+  const std::string des = std::string("task/des_rot/") + a,
+                    cum = std::string("obj/true/cum_rot/") + a;
   const std::vector<double>* motion =
       t.Has("task/motion_id") ? &t.Column("task/motion_id") : nullptr;
-  ax.series.push_back(
-      Series{"actual (true)", t.time(),
-             Scaled(Unwrapped(t.Column(std::string("obj/true/rel_rot/") + a), motion), kRadToDeg),
-             plot::PaletteColor(0), 1.5, false});
+  if (t.Has(cum) && motion && t.Has("task/motion_active")) {
+    // cumulative over every motion (a gait's cycles do not fall back to 0): the true rotation
+    // integrated since the first motion began, against the summed desired rotation
+    const auto& active = t.Column("task/motion_active");
+    int motions = 0;
+    const std::vector<double> want = CumulativeDesired(t.Column(des), active, *motion, &motions);
+    const auto first = std::find_if(active.begin(), active.end(), [](double v) { return v > 0.5; });
+    const double base = t.Column(cum)[first - active.begin()];
+    std::vector<double> actual = t.Column(cum);
+    for (double& v : actual) v -= base;
+    ax.title = std::string("rotation about the palm ") + a + " axis" +
+               (motions > 1 ? ", cumulative over " + std::to_string(motions) + " motions" : "");
+    ax.series.push_back(Series{"desired", t.time(), Scaled(want, unit), kBlack, 1.5, true});
+    ax.series.push_back(
+        Series{"actual (true)", t.time(), Scaled(actual, unit), plot::PaletteColor(0), 1.5, false});
+  } else {
+    ax.title = std::string("rotation about the palm ") + a + " axis";
+    ax.series.push_back(Line(t, des, "desired", kBlack, unit, true));
+    ax.series.push_back(
+        Series{"actual (true)", t.time(),
+               Scaled(Unwrapped(t.Column(std::string("obj/true/rel_rot/") + a), motion), unit),
+               plot::PaletteColor(0), 1.5, false});
+  }
   *fig = Stacked("Fig. 8a: object rotation", {ax}, 360.0);
   return "";
 }
 
-std::string Fig8bPosition(const TraceTable& t, Figure* fig) {
+// the paper's colours: blue the noisy feedback, red the true (nominal) motion; the target
+// position O' the controller steered to, dashed, where a motion was active
+std::string Fig8bPosition(const TraceTable& t, Figure* fig, const FigureOptions&) {
   std::vector<Axes> axes;
+  const std::vector<double>* active =
+      t.Has("task/motion_active") ? &t.Column("task/motion_active") : nullptr;
   for (char a : kAxisName) {
     const std::string est = std::string("obj/est/pos/") + a;
     const std::string tru = std::string("obj/true/pos/") + a;
+    const std::string tgt = std::string("obj/target/pos/") + a;
     if (!t.Has(est) || !t.Has(tru)) return "no obj/est/pos or obj/true/pos columns";
     Axes ax;
     ax.xlabel = kTimeLabel;
     ax.ylabel = std::string(1, a) + " [mm]";
-    ax.series.push_back(Line(t, est, "estimate (vision)", kGrey, 1e3, false, 0.8));
-    ax.series.push_back(Line(t, tru, "true", plot::PaletteColor(0), 1e3));
+    ax.series.push_back(Line(t, est, "noisy feedback (vision)", kFeedbackBlue, 1e3, false, 0.8));
+    ax.series.push_back(Line(t, tru, "true (nominal)", kNominalRed, 1e3));
+    if (t.Has(tgt) && active) {
+      std::vector<double> y = Scaled(t.Column(tgt), 1e3);
+      for (size_t i = 0; i < y.size(); ++i)
+        if ((*active)[i] < 0.5) y[i] = std::nan("");
+      ax.series.push_back(Series{"target O'", t.time(), std::move(y), kBlack, 1.2, true});
+    }
     ax.legend = axes.empty();
     axes.push_back(std::move(ax));
   }
-  *fig = Stacked("Fig. 8b: object position, estimated and true", std::move(axes), 170.0);
+  *fig = Stacked("Fig. 8b: object position, noisy feedback and true", std::move(axes), 170.0);
   return "";
 }
 
-std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig) {
+std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig, const FigureOptions&) {
   std::vector<Axes> axes;
   for (char f : kFingerLetter) {
     const std::string role = Col(f, "role");
@@ -182,6 +235,7 @@ std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig) {
     // shade where this finger explores
     for (const Run& run : Runs(t.time(), r))
       if (run.value == 2) ax.phases.push_back({run.t0, run.t1, "explore", plot::PaletteColor(2)});
+    ax.extra_yticks = {kExploreForceTick};
     ax.series.push_back(Line(t, Col(f, "force"), "sensed", kGrey, 1.0, false, 0.8));
     ax.series.push_back(Line(t, Col(f, "force_true"), "true", plot::PaletteColor(0)));
     ax.series.push_back(Line(t, Col(f, "force_des"), "desired", kBlack, 1.0, true));
@@ -192,7 +246,7 @@ std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig) {
   return "";
 }
 
-std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig) {
+std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig, const FigureOptions&) {
   if (!t.Has("task/state")) return "no task/state column";
   if (AllZero(t.Column("task/state"))) return "the regrasp planner never ran (task/state = 0)";
   const std::vector<Phase> phases =
@@ -205,6 +259,7 @@ std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig) {
     ax.title = std::string("finger ") + f;
     ax.xlabel = kTimeLabel;
     ax.ylabel = "force [N]";
+    ax.extra_yticks = {kExploreForceTick};  // the explore level must be readable
     ax.phases = phases;
     ax.series.push_back(Line(t, Col(f, "force_true"), "true", plot::PaletteColor(0)));
     ax.series.push_back(Line(t, Col(f, "force_des"), "desired", kBlack, 1.0, true));
@@ -215,21 +270,27 @@ std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig) {
   return "";
 }
 
-std::string ContactForces(const TraceTable& t, Figure* fig) {
+std::string ContactForces(const TraceTable& t, Figure* fig, const FigureOptions&) {
   Axes ax;
   ax.xlabel = kTimeLabel;
   ax.ylabel = "true normal force [N]";
   for (int i = 0; i < kNumFingers; ++i) {
     const std::string c = Col(kFingerLetter[i], "force_true");
+    const std::string d = Col(kFingerLetter[i], "force_des");
     if (t.Has(c))
       ax.series.push_back(Line(t, c, std::string(1, kFingerLetter[i]), plot::PaletteColor(i)));
+    if (t.Has(d))
+      ax.series.push_back(Line(t, d, std::string(1, kFingerLetter[i]) + " desired",
+                               plot::PaletteColor(i), 1.0, true, 1.2));
   }
   if (ax.series.empty()) return "no finger/X/force_true columns";
-  *fig = Stacked("Contact forces (ground truth)", {ax}, 360.0);
+  ax.ylabel = "normal force [N]: true solid, desired dashed";
+  ax.extra_yticks = {kExploreForceTick};
+  *fig = Stacked("Contact forces (ground truth against desired)", {ax}, 360.0);
   return "";
 }
 
-std::string ObjectPose(const TraceTable& t, Figure* fig) {
+std::string ObjectPose(const TraceTable& t, Figure* fig, const FigureOptions&) {
   std::vector<Axes> axes;
   for (const auto& [prefix, ylabel, scale] :
        {std::tuple{"obj/true/pos/", "position [mm]", 1e3},
@@ -251,6 +312,9 @@ std::string ObjectPose(const TraceTable& t, Figure* fig) {
 
 }  // namespace
 
+using Builder = std::string (*)(const TraceTable&, Figure*,
+                                const FigureOptions&);  // "" or why skipped
+
 FigureSet BuildPaperFigures(const TraceTable& trace, const FigureOptions& options) {
   static const std::pair<const char*, Builder> kBuilders[] = {
       {"fig8a_rotation", Fig8aRotation},
@@ -263,12 +327,12 @@ FigureSet BuildPaperFigures(const TraceTable& trace, const FigureOptions& option
   FigureSet set;
   for (const auto& [name, build] : kBuilders) {
     Figure fig;
-    const std::string why = trace.rows() == 0 ? "the trace is empty" : build(trace, &fig);
+    const std::string why = trace.rows() == 0 ? "the trace is empty" : build(trace, &fig, options);
     if (!why.empty()) {
       set.skipped.push_back({name, why});
       continue;
     }
-    if (!options.title_suffix.empty()) fig.title += " " + options.title_suffix;
+    if (!options.title_suffix.empty()) fig.title += " — " + options.title_suffix;
     set.figures.push_back({name, std::move(fig)});
   }
   return set;

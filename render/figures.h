@@ -14,7 +14,8 @@ namespace inhand {
 struct FigureOptions {
   bool png = true, svg = true, pdf = true;
   double png_scale = 2.0;    // PNG pixels per pt
-  std::string title_suffix;  // appended to every figure title, e.g. the scenario name
+  std::string title_suffix;  // appended to every figure title after " — ", e.g. the scenario
+  bool degrees = false;      // Fig. 8a in degrees instead of the paper's radians
 };
 
 struct NamedFigure {
@@ -34,6 +35,9 @@ struct FigureSet {
 };
 
 FigureSet BuildPaperFigures(const TraceTable& trace, const FigureOptions& options = {});
+
+// the level an exploring finger is asked to hold [N]; force axes carry a tick there
+inline constexpr double kExploreForceTick = 0.1;
 
 // writes every supported figure as out_dir/<name>.{png,svg,pdf} (creating out_dir) and returns
 // the written paths; throws std::runtime_error on a write failure

@@ -43,7 +43,7 @@ struct Overlay {
   OverlayFrame target;                 // target frame O': pale axis arrows
   std::vector<std::string> hud;        // lines at the top left (time, task state)
 
-  bool force_arrows = true;    // the viewer's toggles
+  bool force_arrows = true;  // the viewer's toggles
   bool contact_points = true;
   double force_scale = 0.02;        // arrow length per newton [m/N]
   double min_arrow_length = 0.012;  // shortest arrow drawn for a non-zero force [m]

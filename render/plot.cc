@@ -110,8 +110,32 @@ std::vector<std::pair<double, double>> Decimate(const std::vector<std::pair<doub
   return out;
 }
 
-void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell) {
-  const Rect plot{cell.x + kMarginLeft, cell.y + kMarginTop, cell.w - kMarginLeft - kMarginRight,
+constexpr double kLegendRow = 12.0, kLegendSample = 18.0, kLegendPad = 5.0, kLegendGap = 8.0;
+
+std::vector<const Series*> LegendEntries(const Axes& axes) {
+  std::vector<const Series*> entries;
+  if (!axes.legend) return entries;
+  for (const Series& s : axes.series)
+    if (!s.label.empty()) entries.push_back(&s);
+  return entries;
+}
+
+// width of an axes' legend box (0 without one)
+double LegendWidth(cairo_t* cr, const Axes& axes) {
+  const auto entries = LegendEntries(axes);
+  if (entries.empty()) return 0.0;
+  SetFont(cr, kSmallFontSize);
+  double w = 0;
+  for (const Series* s : entries) w = std::max(w, TextWidth(cr, s->label));
+  return kLegendPad + kLegendSample + 4 + w + kLegendPad;
+}
+
+// `legend_w`: room kept right of every plot area of the figure, so that legends sit outside
+// the data and stacked axes keep one time axis
+void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell, double legend_w) {
+  const double reserve = legend_w > 0 ? legend_w + kLegendGap : 0.0;
+  const Rect plot{cell.x + kMarginLeft, cell.y + kMarginTop,
+                  cell.w - kMarginLeft - kMarginRight - reserve,
                   cell.h - kMarginTop - kMarginBottom};
   if (plot.w <= 10 || plot.h <= 10) throw std::runtime_error("figure too small for its axes");
 
@@ -150,6 +174,22 @@ void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell) {
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     DrawText(cr, FormatTick(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0), plot.x - 4, py(t), 1.0, 0.5);
+  }
+
+  // extra levels: a dotted line and a label in the tick column
+  for (double t : axes.extra_yticks) {
+    if (t < y0 || t > y1) continue;
+    const double dash[2] = {1.5, 2.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+    cairo_move_to(cr, plot.x, py(t));
+    cairo_line_to(cr, plot.x + plot.w, py(t));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    char label[32];
+    std::snprintf(label, sizeof(label), "%g", t);
+    DrawText(cr, label, plot.x - 4, py(t), 1.0, 0.5);
   }
 
   // shaded phases, labelled at the top
@@ -225,35 +265,31 @@ void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell) {
     cairo_restore(cr);
   }
 
-  // legend box at the top right inside the plot
-  std::vector<const Series*> entries;
-  for (const Series& s : axes.series)
-    if (!s.label.empty()) entries.push_back(&s);
-  if (axes.legend && !entries.empty()) {
+  // legend box right of the plot area, at its top
+  const std::vector<const Series*> entries = LegendEntries(axes);
+  if (!entries.empty()) {
     SetFont(cr, kSmallFontSize);
-    double w = 0;
-    for (const Series* s : entries) w = std::max(w, TextWidth(cr, s->label));
-    const double row = 12.0, sample = 18.0, pad = 5.0;
-    const double bw = pad + sample + 4 + w + pad, bh = pad + row * entries.size() + pad - 2;
-    const double bx = plot.x + plot.w - bw - 6, by = plot.y + 14;
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    const double bw = LegendWidth(cr, axes);
+    const double bh = kLegendPad + kLegendRow * entries.size() + kLegendPad - 2;
+    const double bx = plot.x + plot.w + kLegendGap, by = plot.y;
+    cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_rectangle(cr, bx, by, bw, bh);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
     cairo_set_line_width(cr, 0.5);
     cairo_stroke(cr);
     for (size_t i = 0; i < entries.size(); ++i) {
-      const double yc = by + pad + row * (i + 0.5) - 1;
+      const double yc = by + kLegendPad + kLegendRow * (i + 0.5) - 1;
       SetColor(cr, entries[i]->color);
       cairo_set_line_width(cr, entries[i]->line_width);
       const double dash[2] = {5.0, 3.0};
       cairo_set_dash(cr, dash, entries[i]->dashed ? 2 : 0, 0.0);
-      cairo_move_to(cr, bx + pad, yc);
-      cairo_line_to(cr, bx + pad + sample, yc);
+      cairo_move_to(cr, bx + kLegendPad, yc);
+      cairo_line_to(cr, bx + kLegendPad + kLegendSample, yc);
       cairo_stroke(cr);
       cairo_set_dash(cr, nullptr, 0, 0.0);
       cairo_set_source_rgb(cr, 0, 0, 0);
-      DrawText(cr, entries[i]->label, bx + pad + sample + 4, yc, 0.0, 0.5);
+      DrawText(cr, entries[i]->label, bx + kLegendPad + kLegendSample + 4, yc, 0.0, 0.5);
     }
   }
 }
@@ -277,9 +313,11 @@ void Draw(cairo_t* cr, const Figure& fig) {
     top = kTitleHeight;
   }
   const double cw = fig.width / fig.cols, ch = (fig.height - top) / fig.rows;
+  double legend_w = 0.0;
+  for (const Axes& a : fig.axes) legend_w = std::max(legend_w, LegendWidth(cr, a));
   for (size_t i = 0; i < fig.axes.size(); ++i) {
     const int r = static_cast<int>(i) / fig.cols, c = static_cast<int>(i) % fig.cols;
-    DrawAxes(cr, fig.axes[i], Rect{c * cw, top + r * ch, cw, ch});
+    DrawAxes(cr, fig.axes[i], Rect{c * cw, top + r * ch, cw, ch}, legend_w);
   }
 }
 

@@ -36,7 +36,8 @@ struct Axes {
   std::string ylabel;
   std::vector<Series> series;
   std::vector<Phase> phases;
-  bool legend = true;
+  bool legend = true;                // drawn to the right of the plot area, outside the data
+  std::vector<double> extra_yticks;  // labelled levels beside the regular ticks (e.g. 0.1 N)
   std::optional<std::pair<double, double>> xlim, ylim;  // default: data range, padded
 };
 

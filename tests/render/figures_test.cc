@@ -108,6 +108,18 @@ TraceTable WithColumn(const TraceTable& in, const std::string& name, double valu
   return out;
 }
 
+// the synthetic trace with a target position (the object's, offset by 1 mm) while moving
+TraceTable WithTarget(const TraceTable& in) {
+  TraceTable out;
+  for (size_t c = 0; c < in.cols(); ++c) out.AddColumn(in.names()[c], in.Column(c));
+  for (const char* a : {"x", "y", "z"}) {
+    std::vector<double> v = in.Column(std::string("obj/true/pos/") + a);
+    for (double& x : v) x += 0.001;
+    out.AddColumn(std::string("obj/target/pos/") + a, v);
+  }
+  return out;
+}
+
 std::vector<std::string> Names(const FigureSet& set) {
   std::vector<std::string> names;
   for (const auto& f : set.figures) names.push_back(f.name);
@@ -166,7 +178,151 @@ TEST(Figures, Fig8aUnwrapsTheActualRotationPastHalfATurn) {
   const auto& series = set.figures[0].figure.axes[0].series;
   ASSERT_EQ(series.size(), 2u);
   const std::vector<double>& actual = series[1].y;
-  for (int i = 0; i < n; ++i) ASSERT_NEAR(actual[i], des[i] * 180.0 / M_PI, 1e-6) << i;
+  for (int i = 0; i < n; ++i) ASSERT_NEAR(actual[i], des[i], 1e-6) << i;  // rad, the paper's unit
+  // degrees on request
+  const FigureSet deg = BuildPaperFigures(tr, {.degrees = true});
+  EXPECT_NEAR(deg.figures[0].figure.axes[0].series[1].y.back(), des.back() * 180.0 / M_PI, 1e-6);
+  EXPECT_NE(deg.figures[0].figure.axes[0].ylabel.find("deg"), std::string::npos);
+}
+
+// a gait: ten motions, each commanding 0 -> 0.7 rad about x from its own start; des_rot and
+// rel_rot restart at every motion, the integrated cum_rot does not. Fig. 8a shows the
+// cumulative angle rising to 7 rad, never falling back at the end of a motion.
+TraceTable GaitTrace() {
+  const int cycles = 10, per = 300;  // 3 s a cycle at 100 Hz: 2 s turning, 1 s regrasp
+  TraceTable tr;
+  std::vector<double> t, active, id, des, rel, cum, zero;
+  for (int c = 0; c < cycles; ++c)
+    for (int k = 0; k < per; ++k) {
+      const double s = 0.01 * k, turning = std::min(1.0, s / 2.0);
+      t.push_back(3.0 * c + s);
+      active.push_back(s < 2.5 ? 1.0 : 0.0);
+      id.push_back(c + 1);
+      des.push_back(s < 2.5 ? 0.7 * turning : 0.0);
+      rel.push_back(s < 2.5 ? 0.69 * turning : 0.0);
+      cum.push_back(0.69 * (c + turning));
+      zero.push_back(0.0);
+    }
+  tr.AddColumn("time", t);
+  tr.AddColumn("task/motion_active", active);
+  tr.AddColumn("task/motion_id", id);
+  for (const char* a : {"x", "y", "z"}) {
+    const bool x = std::string(a) == "x";
+    tr.AddColumn(std::string("task/des_rot/") + a, x ? des : zero);
+    tr.AddColumn(std::string("obj/true/rel_rot/") + a, x ? rel : zero);
+    tr.AddColumn(std::string("obj/true/cum_rot/") + a, x ? cum : zero);
+  }
+  return tr;
+}
+
+// both curves rise monotonically (within `slack`) and end at `end` (within `tol`)
+void ExpectRisesTo(const std::vector<double>& y, double end, double tol, double slack) {
+  ASSERT_FALSE(y.empty());
+  double top = y.front();
+  for (size_t i = 0; i < y.size(); ++i) {
+    ASSERT_GE(y[i], top - slack) << "falls back at row " << i;
+    top = std::max(top, y[i]);
+  }
+  EXPECT_NEAR(y.back(), end, tol);
+}
+
+TEST(Figures, Fig8aOfAGaitIsTheCumulativeRotation) {
+  const FigureSet set = BuildPaperFigures(GaitTrace());
+  ASSERT_EQ(set.figures[0].name, "fig8a_rotation");
+  const auto& ax = set.figures[0].figure.axes[0];
+  ASSERT_EQ(ax.series.size(), 2u);
+  EXPECT_NE(ax.title.find("cumulative over 10 motions"), std::string::npos) << ax.title;
+  ExpectRisesTo(ax.series[0].y, 7.0, 1e-9, 1e-12);  // desired: 10 x 0.7 rad
+  ExpectRisesTo(ax.series[1].y, 6.9, 1e-9, 1e-12);  // actual (true)
+  EXPECT_TRUE(ax.series[0].dashed);
+}
+
+// pixels of a series colour in a figure drawn with and without that series: the difference
+// is what the series drew
+int SeriesPixels(const FigureSet& set, const std::string& figure, const std::string& label,
+                 const std::string& dir) {
+  for (const auto& nf : set.figures) {
+    if (nf.name != figure) continue;
+    plot::Figure without = nf.figure;
+    plot::Color color{};
+    bool found = false;
+    for (auto& ax : without.axes)
+      for (auto it = ax.series.begin(); it != ax.series.end(); ++it)
+        if (it->label == label) {
+          color = it->color;
+          found = true;
+          ax.series.erase(it);
+          break;
+        }
+    EXPECT_TRUE(found) << figure << " has no series '" << label << "'";
+    const std::string a = dir + "/with.png", b = dir + "/without.png";
+    plot::WriteFigure(nf.figure, a, plot::Format::kPng, 2.0);
+    plot::WriteFigure(without, b, plot::Format::kPng, 2.0);
+    // a wide tolerance: a thin antialiased line on a pixel boundary has few exact-colour pixels
+    return CountPixels(a, color, 80) - CountPixels(b, color, 80);
+  }
+  ADD_FAILURE() << "no figure " << figure;
+  return 0;
+}
+
+// the desired series are drawn where the paper draws them, dashed, and show in the PNG
+TEST(Figures, DesiredSeriesAreDrawn) {
+  const fs::path dir = TempDir("desired");
+  // distinct desired levels per finger, clear of the true 1.5 +- 0.2 N (equal ones would
+  // draw over each other)
+  TraceTable tr = SyntheticTrace();
+  const double level[4] = {0.3, 0.8, 2.2, 2.8};
+  for (int i = 0; i < 4; ++i)
+    tr = WithColumn(tr, std::string("finger/") + "TFMR"[i] + "/force_des", level[i]);
+  const FigureSet set = BuildPaperFigures(tr);
+  for (const char* f : {"T desired", "F desired", "M desired", "R desired"})
+    EXPECT_GT(SeriesPixels(set, "contact_forces", f, dir.string()), 400) << f;
+  EXPECT_GT(SeriesPixels(set, "fig10_role_switching", "desired", dir.string()), 400);
+  EXPECT_GT(SeriesPixels(set, "fig9_exploration_force", "desired", dir.string()), 400);
+  EXPECT_GT(SeriesPixels(set, "fig8a_rotation", "desired", dir.string()), 400);
+  // Fig. 8b: the paper's colours (blue noisy feedback, red nominal) and the target position
+  const FigureSet set8b = BuildPaperFigures(WithTarget(SyntheticTrace()));
+  EXPECT_GT(SeriesPixels(set8b, "fig8b_position", "noisy feedback (vision)", dir.string()), 400);
+  EXPECT_GT(SeriesPixels(set8b, "fig8b_position", "true (nominal)", dir.string()), 400);
+  EXPECT_GT(SeriesPixels(set8b, "fig8b_position", "target O'", dir.string()), 200);
+  for (const auto& nf : set8b.figures) {
+    if (nf.name != "fig8b_position") continue;
+    const auto& s = nf.figure.axes[0].series;
+    EXPECT_GT(s[0].color.b, s[0].color.r) << "noisy feedback is blue";
+    EXPECT_GT(s[1].color.r, s[1].color.b) << "nominal is red";
+  }
+}
+
+TEST(Figures, ForceAxesShowTheExploreLevelAndTitlesNameTheScenario) {
+  const FigureSet set = BuildPaperFigures(SyntheticTrace(), {.title_suffix = "demo"});
+  for (const auto& nf : set.figures) {
+    EXPECT_NE(nf.figure.title.find(" — demo"), std::string::npos) << nf.figure.title;
+    if (nf.name == "fig10_role_switching" || nf.name == "fig9_exploration_force")
+      for (const auto& ax : nf.figure.axes)
+        EXPECT_EQ(ax.extra_yticks, std::vector<double>{kExploreForceTick}) << nf.name;
+  }
+}
+
+// legends sit right of the data: an axes with a legend leaves its plot area's right edge
+// free, so a series reaching the right end is not covered
+TEST(Figures, LegendIsOutsideThePlotArea) {
+  const fs::path dir = TempDir("legend");
+  plot::Figure fig;
+  fig.axes.resize(1);
+  const plot::Color red = plot::PaletteColor(1);
+  // a thick horizontal line at the top of the data, where an inside legend would sit
+  fig.axes[0].series.push_back({"a long legend label", {0.0, 10.0}, {1.0, 1.0}, red, 6.0, false});
+  fig.axes[0].series.push_back({"", {0.0, 10.0}, {0.0, 0.0}, red, 1.0, false});
+  fig.axes[0].ylim = std::pair{0.0, 1.0};
+  const std::string with = (dir / "with.png").string(), without = (dir / "without.png").string();
+  plot::WriteFigure(fig, with, plot::Format::kPng, 1.0);
+  fig.axes[0].legend = false;
+  plot::WriteFigure(fig, without, plot::Format::kPng, 1.0);
+  // the legend shrinks the plot area (fewer line pixels) but covers none of the line: the
+  // thick line's pixels scale with the plot width only
+  const int a = CountPixels(with, red, 30), b = CountPixels(without, red, 30);
+  EXPECT_GT(a, 0.6 * b);
+  EXPECT_LT(a, b);
 }
 
 TEST(Figures, SkipsWhatTheTraceDoesNotSupport) {
