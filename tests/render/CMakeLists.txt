@@ -44,4 +44,4 @@ target_link_libraries(render_view_test PRIVATE inhand_render GTest::gtest_main)
 add_dependencies(render_view_test inhand)
 target_compile_definitions(render_view_test PRIVATE
   INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
-gtest_discover_tests(render_view_test PROPERTIES LABELS "render;cli" TIMEOUT 300)
+gtest_discover_tests(render_view_test PROPERTIES LABELS render TIMEOUT 300)
