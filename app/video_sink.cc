@@ -381,7 +381,7 @@ std::vector<std::string> TraceReplay::Hud(size_t i) const {
     const std::string p = std::string("finger/") + Letter(f) + "/";
     fingers += std::string(fingers.empty() ? "" : "   ") + Letter(f) + " " +
                std::string(RoleName(static_cast<FingerRole>(at(p + "role")))) + "/" +
-               std::string(PrimitiveName(at(p + "primitive")));
+               std::string(PrimitiveName(at(p + "primitive"))).substr(0, 4);  // fits 640 px
   }
   return {line, fingers};
 }

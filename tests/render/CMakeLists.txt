@@ -45,3 +45,9 @@ add_dependencies(render_view_test inhand)
 target_compile_definitions(render_view_test PRIVATE
   INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
 gtest_discover_tests(render_view_test PROPERTIES LABELS render TIMEOUT 300)
+
+# a Fig. 8 video frame from a recorded state: arrow lengths, texture contrast, golden image
+add_executable(render_fig8_frame_test fig8_frame_test.cc)
+target_link_libraries(render_fig8_frame_test PRIVATE inhand_workbench GTest::gtest_main)
+target_compile_definitions(render_fig8_frame_test PRIVATE INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+gtest_discover_tests(render_fig8_frame_test PROPERTIES LABELS render)
