@@ -173,8 +173,8 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig, const FigureOptions&
     const double base = t.Column(cum)[first - active.begin()];
     std::vector<double> actual = t.Column(cum);
     for (double& v : actual) v -= base;
-    ax.title = std::string("rotation about the palm ") + a + " axis" +
-               (motions > 1 ? ", cumulative over " + std::to_string(motions) + " motions" : "");
+    ax.title = std::string("cumulative rotation about the palm ") + a + " axis" +
+               (motions > 1 ? ", " + std::to_string(motions) + " motions" : "");
     ax.series.push_back(Series{"desired", t.time(), Scaled(want, unit), kBlack, 1.5, true});
     ax.series.push_back(
         Series{"actual (true)", t.time(), Scaled(actual, unit), plot::PaletteColor(0), 1.5, false});

@@ -21,7 +21,9 @@ if(INHAND_BUILD_BENCHMARKS OR NOT DEFINED INHAND_BUILD_BENCHMARKS)
     add_executable(bench_render bench_render.cc)
     target_link_libraries(bench_render PRIVATE inhand_render benchmark::benchmark)
     target_compile_definitions(bench_render PRIVATE
-      INHAND_BENCH_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/bench_scene.xml")
+      INHAND_BENCH_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/bench_scene.xml"
+      INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+    add_dependencies(bench_render inhand)
     # the installed record.cc sample, built unchanged with its EGL path, as the baseline
     set(_record_dir /usr/share/doc/libmujoco-samples/examples)
     if(EXISTS ${_record_dir}/record.cc AND EXISTS ${_record_dir}/array_safety.h)
@@ -51,3 +53,11 @@ add_executable(render_fig8_frame_test fig8_frame_test.cc)
 target_link_libraries(render_fig8_frame_test PRIVATE inhand_workbench GTest::gtest_main)
 target_compile_definitions(render_fig8_frame_test PRIVATE INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
 gtest_discover_tests(render_fig8_frame_test PROPERTIES LABELS render)
+
+# Fig. 8a of the large-scale run (runs the scenario through the CLI)
+add_executable(render_fig8a_large_scale_test fig8a_large_scale_test.cc)
+target_link_libraries(render_fig8a_large_scale_test PRIVATE inhand_figures GTest::gtest_main)
+add_dependencies(render_fig8a_large_scale_test inhand)
+target_compile_definitions(render_fig8a_large_scale_test PRIVATE
+  INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+gtest_discover_tests(render_fig8a_large_scale_test PROPERTIES LABELS render TIMEOUT 600)

@@ -219,6 +219,51 @@ void BM_RecordSample(benchmark::State& state) {
 BENCHMARK(BM_RecordSample)->Iterations(1)->Unit(benchmark::kSecond);
 #endif
 
+#ifdef INHAND_BIN
+// A whole run with video against the same run without video and against rendering alone
+// (`inhand render` of the same trace: no simulation). The video is rendered on its own thread
+// from copies of the state, so the run should cost about max(simulate, render), not the sum.
+double WallOf(const std::string& cmd) {
+  const auto t0 = Clock::now();
+  if (std::system((cmd + " >/dev/null 2>&1").c_str()) != 0)
+    throw std::runtime_error("failed: " + cmd);
+  return Seconds(t0, Clock::now());
+}
+
+struct {
+  double sim = 0, video = 0, render = 0;
+} g_overlap;
+
+void BM_VideoRunOverlap(benchmark::State& state) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("inhand_bench_run_" + std::to_string(getpid()));
+  const std::string bin = std::string("'") + INHAND_BIN + "'";
+  const std::string run = bin + " run '" + INHAND_SOURCE_DIR +
+                          "/scenarios/paper/fig8_sphere_rotate_x.yaml' --quiet --set duration=" +
+                          std::to_string(state.range(0)) + " --set outputs.figures=false";
+  for (auto _ : state) {
+    try {
+      g_overlap.sim = WallOf(run + " --out '" + (dir / "sim").string() + "'");
+      g_overlap.video =
+          WallOf(run + " --set outputs.video=true --out '" + (dir / "video").string() + "'");
+      g_overlap.render = WallOf(bin + " render '" + (dir / "video").string() + "' -o '" +
+                                (dir / "render.mp4").string() + "'");
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+  }
+  std::filesystem::remove_all(dir);
+  const double ratio = g_overlap.video / std::max(g_overlap.sim, g_overlap.render);
+  state.counters["sim_s"] = g_overlap.sim;
+  state.counters["video_run_s"] = g_overlap.video;
+  state.counters["render_alone_s"] = g_overlap.render;
+  state.counters["ratio"] = ratio;
+  state.SetLabel("fig8 sphere, 640x480 at 30 fps");
+}
+BENCHMARK(BM_VideoRunOverlap)->Arg(3)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+#endif
+
 // the GL work runs on llvmpipe's or the driver's threads: time by the wall clock
 BENCHMARK(BM_RecordLoop)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_SceneRenderer)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
@@ -244,6 +289,14 @@ int main(int argc, char** argv) {
   if (ours > 0 && sample > 0)
     std::printf("ratio SceneRenderer / record sample: %.2f\n", ours / sample);
   if (ours > 0 && loop > 0) std::printf("ratio SceneRenderer / record loop: %.2f\n", ours / loop);
+#ifdef INHAND_BIN
+  const auto& o = inhand::g_overlap;
+  if (o.video > 0)
+    std::printf(
+        "video run %.2f s, same run without video %.2f s, rendering alone %.2f s: ratio video / "
+        "max(sim, render) = %.2f (target <= 1.15)\n",
+        o.video, o.sim, o.render, o.video / std::max(o.sim, o.render));
+#endif
   std::printf(
       "CPU per frame (all threads): SceneRenderer %.1f ms, + H.264 video %.1f ms, "
       "record.cc loop %.1f ms\n",

@@ -231,7 +231,9 @@ TEST(Figures, Fig8aOfAGaitIsTheCumulativeRotation) {
   ASSERT_EQ(set.figures[0].name, "fig8a_rotation");
   const auto& ax = set.figures[0].figure.axes[0];
   ASSERT_EQ(ax.series.size(), 2u);
-  EXPECT_NE(ax.title.find("cumulative over 10 motions"), std::string::npos) << ax.title;
+  EXPECT_NE(ax.title.find("cumulative rotation about the palm x axis, 10 motions"),
+            std::string::npos)
+      << ax.title;
   ExpectRisesTo(ax.series[0].y, 7.0, 1e-9, 1e-12);  // desired: 10 x 0.7 rad
   ExpectRisesTo(ax.series[1].y, 6.9, 1e-9, 1e-12);  // actual (true)
   EXPECT_TRUE(ax.series[0].dashed);
