@@ -207,10 +207,8 @@ YAML::Node ParseDocument(const std::string& text, const std::string& origin, boo
   } catch (const YAML::Exception& e) {
     throw ScenarioError(origin, LineOf(e.mark), "", "malformed YAML: " + e.msg);
   }
-  if (check.root_is_empty())
-    throw ScenarioError(
-        origin, 1, "",
-        need_mapping ? "empty (no keys): a scenario is a mapping of keys" : "empty value");
+  if (need_mapping && check.root_is_empty())
+    throw ScenarioError(origin, 1, "", "empty (no keys): a scenario is a mapping of keys");
   if (need_mapping && !check.root_is_map())
     throw ScenarioError(origin, check.root_line(), "", "must be a mapping of keys");
   try {

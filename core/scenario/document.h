@@ -19,7 +19,7 @@ struct DocumentLimits {
 
 // `text` from `origin` (a file name, or "--set key=value" for an override's value) as a node.
 // `need_mapping`: the document must be a non-empty mapping of keys (a scenario file); otherwise
-// any value, but not an empty one. Throws ScenarioError.
+// any one value. Throws ScenarioError.
 YAML::Node ParseDocument(const std::string& text, const std::string& origin, bool need_mapping);
 
 }  // namespace inhand::scenario

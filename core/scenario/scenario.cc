@@ -169,6 +169,9 @@ std::pair<std::string, int> SplitIndex(const std::string& seg) {
 
 void ApplyOverride(YAML::Node root, const Override& o, int index, Sources* sources) {
   const std::string where = "--set " + o.key + "=" + o.value;
+  // "--set duration=" is a mistake, not the default (leave the override out, or say null)
+  if (o.value.find_first_not_of(" \t") == std::string::npos)
+    throw ScenarioError(where, index, o.key, "empty value");
   YAML::Node value;
   try {
     value = ParseDocument(o.value, where, false);

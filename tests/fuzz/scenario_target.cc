@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "core/model/hand_model.h"
@@ -48,6 +49,14 @@ void Write(const fs::path& p, const char* data, size_t size) {
 // the resolved scenario without its first line (a comment naming the file it came from)
 std::string Body(const std::string& resolved) { return resolved.substr(resolved.find('\n') + 1); }
 
+// the hand model of a URDF, parsed once per path (the loader has checked the file already)
+const HandModel& Hand(const std::string& urdf) {
+  static std::map<std::string, HandModel> cache;
+  auto it = cache.find(urdf);
+  if (it == cache.end()) it = cache.emplace(urdf, HandModel::FromUrdfFile(urdf)).first;
+  return it->second;
+}
+
 [[noreturn]] void Broken(const char* what, const std::string& detail) {
   std::fprintf(stderr, "scenario fuzz: %s\n%s\n", what, detail.c_str());
   std::abort();
@@ -61,7 +70,7 @@ int ScenarioOne(const uint8_t* data, size_t size) {
   scenario::Scenario s;
   try {
     s = scenario::LoadScenario(scratch.input.string());
-    scenario::BuildController(*s.controller, HandModel::FromUrdfFile(s.hand.urdf));
+    scenario::BuildController(*s.controller, Hand(s.hand.urdf));
   } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     if (what.empty() || e.message().empty()) Broken("an error without a message", what);
@@ -72,7 +81,7 @@ int ScenarioOne(const uint8_t* data, size_t size) {
   Write(scratch.resolved, resolved.data(), resolved.size());
   try {
     const scenario::Scenario back = scenario::LoadScenario(scratch.resolved.string());
-    scenario::BuildController(*back.controller, HandModel::FromUrdfFile(back.hand.urdf));
+    scenario::BuildController(*back.controller, Hand(back.hand.urdf));
     if (Body(back.ResolvedYaml()) != Body(resolved))
       Broken("the resolved scenario does not load back to itself", resolved);
   } catch (const scenario::ScenarioError& e) {

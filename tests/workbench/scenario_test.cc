@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "core/sim/scene_builder.h"
+#include "core/sim/world.h"
 #include "tests/workbench/test_util.h"
 
 namespace inhand {
@@ -344,6 +346,19 @@ TEST(ScenarioNames, NamesThatWouldEscapeTheRunsFolderAreRefused) {
 TEST(ScenarioNames, CameraNamesCannotInjectIntoTheScene) {
   const std::string f = testing::Data("camera_injection.yaml");
   EXPECT_THAT(ErrorOf(f), HasSubstr(f + ":4: cameras[0].name: must be 1-100 letters"));
+}
+
+TEST(ScenarioNames, StringsInTheSceneAreEscaped) {
+  // the scenario's path goes into an XML comment of the scene: quotes, brackets, ampersands and
+  // "--" must neither end the comment nor make the scene invalid
+  const std::string dir = testing::FreshDir("x\"--<y>&'z");
+  const std::string f = dir + "/esc.yaml";
+  std::ofstream(f) << "include: " << testing::Source("scenarios/paper/hold_sphere.yaml")
+                   << "\nname: esc\n";
+  const auto s = testing::LoadWith(f);
+  const std::string xml = sim::BuildSceneXml(s);
+  EXPECT_THAT(xml, HasSubstr("x&quot;- -&lt;y&gt;&amp;&apos;z/esc.yaml -->"));
+  EXPECT_NO_THROW(sim::CompileXml(xml));
 }
 
 }  // namespace
