@@ -40,24 +40,19 @@ if(INHAND_BUILD_BENCHMARKS OR NOT DEFINED INHAND_BUILD_BENCHMARKS)
   endif()
 endif()
 
+# tests that run the `inhand` binary: INHAND_BIN and INHAND_SOURCE_DIR are defined for them
+function(inhand_cli_gtest name source library timeout)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
+  add_dependencies(${name} inhand)
+  target_compile_definitions(${name} PRIVATE
+    INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS render TIMEOUT ${timeout})
+endfunction()
+
 # the viewer in an Xvfb window (skipped with the reason where no X server starts)
-add_executable(render_view_test view_test.cc)
-target_link_libraries(render_view_test PRIVATE inhand_render GTest::gtest_main)
-add_dependencies(render_view_test inhand)
-target_compile_definitions(render_view_test PRIVATE
-  INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
-gtest_discover_tests(render_view_test PROPERTIES LABELS render TIMEOUT 300)
-
+inhand_cli_gtest(render_view_test view_test.cc inhand_render 300)
 # a Fig. 8 video frame from a recorded state: arrow lengths, texture contrast, golden image
-add_executable(render_fig8_frame_test fig8_frame_test.cc)
-target_link_libraries(render_fig8_frame_test PRIVATE inhand_workbench GTest::gtest_main)
-target_compile_definitions(render_fig8_frame_test PRIVATE INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
-gtest_discover_tests(render_fig8_frame_test PROPERTIES LABELS render)
-
+inhand_cli_gtest(render_fig8_frame_test fig8_frame_test.cc inhand_workbench 300)
 # Fig. 8a of the large-scale run (runs the scenario through the CLI)
-add_executable(render_fig8a_large_scale_test fig8a_large_scale_test.cc)
-target_link_libraries(render_fig8a_large_scale_test PRIVATE inhand_figures GTest::gtest_main)
-add_dependencies(render_fig8a_large_scale_test inhand)
-target_compile_definitions(render_fig8a_large_scale_test PRIVATE
-  INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
-gtest_discover_tests(render_fig8a_large_scale_test PROPERTIES LABELS render TIMEOUT 600)
+inhand_cli_gtest(render_fig8a_large_scale_test fig8a_large_scale_test.cc inhand_figures 600)
