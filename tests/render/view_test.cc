@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -127,6 +129,24 @@ TEST_F(ViewTest, ReplayScrubsWithTheSlider) {
   EXPECT_GT(testimg::MeanAbsDiff(early, late), 3.0);
   EXPECT_LT(testimg::Count(early, testimg::IsForce), 20);
   EXPECT_GT(testimg::Count(late, testimg::IsForce), 150);
+}
+
+// `inhand render` is recorded in the run's manifest (no X needed: the video goes through EGL)
+TEST(Render, ReplayIsRecordedInTheManifest) {
+  const fs::path run = fs::path(testing::TempDir()) / ("inhand_replay_" + std::to_string(getpid()));
+  fs::remove_all(run);
+  ASSERT_EQ(std::system(("'" + kBin + "' run '" + kScenario + "' --out '" + run.string() +
+                         "' --set duration=0.2 --quiet --no-video >/dev/null")
+                            .c_str()),
+            0);
+  ASSERT_EQ(
+      std::system(("'" + kBin + "' render '" + run.string() + "' --fps 10 >/dev/null").c_str()), 0);
+  EXPECT_TRUE(fs::exists(run / "video.front.mp4"));
+  std::ifstream in(run / "manifest.json");
+  const std::string manifest((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(manifest.find("\"replays\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("video.front.mp4"), std::string::npos) << manifest;
+  fs::remove_all(run);
 }
 
 TEST_F(ViewTest, BadScriptIsBadInput) { EXPECT_EQ(View(kScenario, "jump 3"), 2); }
