@@ -66,6 +66,18 @@ Overlay BaseOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpe
   return o;
 }
 
+StoryboardTile Tile(const Frame& f, const std::string& caption) {
+  // nearest-neighbour downscale to the tile size
+  StoryboardTile t{kStoryWidth, kStoryHeight, {}, caption};
+  t.rgb.resize(3 * kStoryWidth * kStoryHeight);
+  for (int y = 0; y < kStoryHeight; ++y)
+    for (int x = 0; x < kStoryWidth; ++x) {
+      const int sx = x * f.width / kStoryWidth, sy = y * f.height / kStoryHeight;
+      std::memcpy(&t.rgb[3 * (y * kStoryWidth + x)], &f.rgb[3 * (sy * f.width + sx)], 3);
+    }
+  return t;
+}
+
 // Renders and encodes on its own thread. The run hands over a copy of mjData per frame
 // (mj_copyData into one of a few preallocated copies) with the overlay already computed; the
 // GL context, renderer and writer live on the render thread, where they are made and freed.
@@ -194,18 +206,6 @@ class LiveVideo final : public FrameSink {
     // the GL objects go on the thread their context is current on
     renderer.reset();
     gl.reset();
-  }
-
-  static StoryboardTile Tile(const Frame& f, const std::string& caption) {
-    // nearest-neighbour downscale to the tile size
-    StoryboardTile t{kStoryWidth, kStoryHeight, {}, caption};
-    t.rgb.resize(3 * kStoryWidth * kStoryHeight);
-    for (int y = 0; y < kStoryHeight; ++y)
-      for (int x = 0; x < kStoryWidth; ++x) {
-        const int sx = x * f.width / kStoryWidth, sy = y * f.height / kStoryHeight;
-        std::memcpy(&t.rgb[3 * (y * kStoryWidth + x)], &f.rgb[3 * (sy * f.width + sx)], 3);
-      }
-    return t;
   }
 
   void FreeData() {
@@ -413,14 +413,29 @@ int RenderRun(const RenderArgs& a) {
 
   FrameClock clock(s.outputs.fps);
   Frame frame;
+  std::vector<StoryboardTile> story;
+  int story_key = -1;
   for (size_t i = 0; i < replay.rows(); ++i) {
     if (!clock.Due(replay.time()[i])) continue;
     replay.Apply(i, &world);
     const Overlay o = s.outputs.overlays ? replay.OverlayAt(i, world, s.outputs) : Overlay{};
     renderer.Render(world.data(), o, &frame);
+    if (const int key = replay.StoryKey(i); key != story_key) {
+      story_key = key;
+      story.push_back(
+          Tile(frame, StoryCaption(replay.time()[i], key / 100, (key % 100) / 2, key % 2)));
+    }
     writer.Push(frame);
   }
   writer.Close();
+  // a run without video has no storyboard yet: the replay makes it
+  const fs::path board = run / "figures" / "storyboard.png";
+  const bool new_board = s.outputs.storyboard && !story.empty() && !fs::exists(board);
+  if (new_board) {
+    fs::create_directories(board.parent_path());
+    WriteStoryboard(ThinTiles(std::move(story), kStoryMaxTiles), "Storyboard — " + s.name,
+                    board.string());
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::ordered_json entry;
   entry["file"] = fs::relative(out, run).string();
@@ -430,6 +445,7 @@ int RenderRun(const RenderArgs& a) {
   entry["fps"] = s.outputs.fps;
   entry["frames"] = writer.frames_written();
   entry["wall_seconds"] = wall;
+  if (new_board) entry["storyboard"] = "figures/storyboard.png";
   RecordReplay(run, entry);
   std::printf("wrote %s (%d frames, %dx%d, camera %s)\n", out.c_str(), writer.frames_written(),
               s.outputs.width, s.outputs.height, s.outputs.camera.c_str());

@@ -47,7 +47,7 @@ class TraceReplay {
   std::vector<std::string> Hud(size_t row) const;
   // the true object pose of the row
   Pose ObjectPose(size_t row) const;
-  // the (state, phase, holding) key whose changes make storyboard tiles
+  // phase * 100 + state * 2 + holding: its changes make storyboard tiles
   int StoryKey(size_t row) const;
 
  private:

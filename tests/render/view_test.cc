@@ -146,6 +146,8 @@ TEST(Render, ReplayIsRecordedInTheManifest) {
   const std::string manifest((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(manifest.find("\"replays\""), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("video.front.mp4"), std::string::npos) << manifest;
+  // the run had no video, so the replay made its storyboard
+  EXPECT_TRUE(fs::exists(run / "figures" / "storyboard.png"));
   fs::remove_all(run);
 }
 
