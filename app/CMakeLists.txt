@@ -1,8 +1,8 @@
 # inhand_workbench: the run loop, the video sink and the subcommands (tests link it);
 # inhand: the command line
-add_library(inhand_workbench STATIC workbench.cc commands.cc video_sink.cc)
+add_library(inhand_workbench STATIC workbench.cc run_folder.cc log.cc commands.cc video_sink.cc)
 target_link_libraries(inhand_workbench
-  PUBLIC inhand_sim inhand_render inhand_figures nlohmann_json::nlohmann_json)
+  PUBLIC inhand_sim inhand_render inhand_figures nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_definitions(inhand_workbench PRIVATE
   INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}" INHAND_VERSION="${PROJECT_VERSION}")
 

@@ -1,10 +1,14 @@
 #include "app/commands.h"
 
+#include <mujoco/mujoco.h>
+
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "app/log.h"
+#include "app/run_folder.h"
 #include "app/video_sink.h"
 #include "app/workbench.h"
 #include "core/scenario/scenario.h"
@@ -28,21 +32,58 @@ scenario::Scenario Load(const RunArgs& a) {
 }
 
 int BadInput(const std::string& what) {
-  std::fprintf(stderr, "inhand: %s\n", what.c_str());
+  log().error("{}", what);
   return kExitBadInput;
 }
 
-std::vector<std::string> Figures(const std::string& trace, const std::string& out_dir,
-                                 const std::string& name) {
-  FigureOptions o;
-  o.title_suffix = name;
-  return WritePaperFigures(TraceTable::ReadCsv(trace), out_dir, o);
+int Failed(const std::string& what) {
+  log().error("{}", what);
+  return kExitFailed;
 }
 
-std::string TraceOf(const std::string& run_or_trace) {
-  return fs::is_directory(run_or_trace) ? (fs::path(run_or_trace) / "trace.csv").string()
-                                        : run_or_trace;
+// a trace read for a command; a cut last row of an unfinished run's trace is dropped, and said
+TraceTable ReadTrace(const TraceToRead& t) {
+  TraceTable table = TraceTable::ReadCsv(t.path, t.partial);
+  if (table.cut_last_row())
+    log().warn("{}: the last row was cut when the run ended; read {} complete rows", t.path,
+               table.rows());
+  return table;
 }
+
+std::vector<std::string> Figures(const TraceToRead& trace, const std::string& out_dir,
+                                 const std::string& title) {
+  FigureOptions o;
+  o.title_suffix = title;
+  return WritePaperFigures(ReadTrace(trace), out_dir, o);
+}
+
+// SIGINT and SIGTERM ask a run to stop after its current control tick; a second one of the
+// same kind ends the process at once (SA_RESETHAND)
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void OnStopSignal(int sig) { g_stop_signal = sig; }
+
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 }  // namespace
 
@@ -57,19 +98,35 @@ int CmdRun(const RunArgs& a) {
   RunOptions o;
   o.out_dir = a.out.empty() ? (fs::path("runs") / s.name).string() : a.out;
   o.progress = !a.quiet;
+  o.replace_existing = a.force;
+  o.command_line = a.command_line;
+  o.overrides = a.sets;
   if (!a.no_video) o.make_video = MakeVideoSink;
   o.make_figures = [&s](const std::string& trace, const std::string& dir) {
-    return Figures(trace, dir, s.name);
+    return Figures(TraceToRead{trace, false, ""}, dir, s.name);
   };
+  log().debug("{}: running into {}", a.scenario, o.out_dir);
   RunResult r;
-  try {
-    r = Run(s, o);
-  } catch (const std::exception& e) {
-    return BadInput(e.what());
+  {
+    StopOnSignals stop;
+    o.stop = &g_stop_signal;
+    try {
+      r = Run(s, o);
+    } catch (const RunFolderRefused& e) {
+      return BadInput(e.what());
+    } catch (const IoError& e) {
+      return Failed(e.what());
+    } catch (const std::exception& e) {
+      return BadInput(e.what());
+    }
+  }
+  if (r.status == "interrupted") {
+    log().error("run {}; its complete trace rows, video and manifest are in {}", r.error,
+                r.out_dir);
+    return 128 + r.signal;
   }
   if (!r.ok) {
-    std::fprintf(stderr, "inhand: run failed: %s\n  partial trace and manifest kept in %s\n",
-                 r.error.c_str(), r.out_dir.c_str());
+    log().error("run failed: {}\n  partial trace and manifest kept in {}", r.error, r.out_dir);
     return kExitFailed;
   }
   if (!a.quiet) {
@@ -99,17 +156,15 @@ int CmdValidate(const RunArgs& a) {
 int CmdExportScene(const RunArgs& a) {
   try {
     const scenario::Scenario s = Load(a);
+    // compiled as the run would (never export a scene MuJoCo would reject), with the run's
+    // initial posture as keyframe "initial"
     const std::string xml = sim::BuildSceneXml(s);
-    sim::CompileXml(xml);  // never export a scene MuJoCo would reject
-    const fs::path tmp = a.out + ".tmp";
-    {
-      std::ofstream out(tmp);
-      if (!out) return BadInput("cannot write " + a.out);
-      out << xml;
-    }
-    fs::rename(tmp, a.out);
-    std::printf("wrote %s\n", a.out.c_str());
+    const sim::World world(s, xml);
+    WriteFileAtomically(a.out, SceneWithInitialKeyframe(xml, world));
+    std::printf("wrote %s (keyframe \"initial\": the run's initial posture)\n", a.out.c_str());
     return 0;
+  } catch (const IoError& e) {
+    return Failed(e.what());
   } catch (const std::exception& e) {
     return BadInput(e.what());
   }
@@ -117,7 +172,7 @@ int CmdExportScene(const RunArgs& a) {
 
 int CmdDiff(const DiffArgs& a) {
   try {
-    const TraceTable actual = TraceTable::ReadCsv(TraceOf(a.trace));
+    const TraceTable actual = ReadTrace(LocateTrace(a.trace, "diff"));
     const TraceTable golden = TraceTable::ReadCsv(a.golden);
     const DiffReport r = DiffTraces(actual, golden, ParseTolerances(a.tolerances), a.default_abs);
     std::printf("%s\n", r.summary.c_str());
@@ -130,10 +185,10 @@ int CmdDiff(const DiffArgs& a) {
 
 int CmdPlot(const PlotArgs& a) {
   try {
-    const std::string trace = TraceOf(a.run);
+    const TraceToRead trace = LocateTrace(a.run, "plot");
     const std::string out =
-        a.out.empty() ? (fs::path(trace).parent_path() / "figures").string() : a.out;
-    for (const auto& f : Figures(trace, out, "")) std::printf("wrote %s\n", f.c_str());
+        a.out.empty() ? (fs::path(trace.path).parent_path() / "figures").string() : a.out;
+    for (const auto& f : Figures(trace, out, trace.what)) std::printf("wrote %s\n", f.c_str());
     return 0;
   } catch (const std::exception& e) {
     return BadInput(e.what());
@@ -142,10 +197,38 @@ int CmdPlot(const PlotArgs& a) {
 
 int CmdRender(const RenderArgs& a) {
   try {
-    return RenderRun(a);
+    const TraceToRead t = LocateTrace(a.run, "render");
+    RenderArgs r = a;
+    r.trace = t.path;
+    r.trace_partial = t.partial;
+    return RenderRun(r);
   } catch (const std::exception& e) {
     return BadInput(e.what());
   }
+}
+
+std::string VersionText() {
+  return std::string("inhand ") + INHAND_VERSION + " (git " + GitRevision() + ")\nMuJoCo " +
+         mj_versionString() + ", Eigen " + EigenVersion() + ", built with " + CompilerName();
+}
+
+std::string QuoteCommandLine(int argc, const char* const* argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (i) out += ' ';
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_-+=./,:@%^") == std::string::npos;
+    if (plain) {
+      out += arg;
+      continue;
+    }
+    out += '\'';
+    for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += '\'';
+  }
+  return out;
 }
 
 }  // namespace inhand::app

@@ -389,8 +389,9 @@ std::vector<std::string> TraceReplay::Hud(size_t i) const {
 int RenderRun(const RenderArgs& a) {
   const fs::path run(a.run);
   const fs::path resolved = run / "scenario.resolved.yaml";
-  if (!fs::is_regular_file(run / "trace.csv"))
-    throw std::runtime_error(a.run + ": no trace.csv (not a finished run)");
+  const fs::path trace_path = a.trace.empty() ? run / "trace.csv" : fs::path(a.trace);
+  if (!fs::is_regular_file(trace_path))
+    throw std::runtime_error(a.run + ": no " + trace_path.filename().string() + " to replay");
   scenario::Scenario s = scenario::LoadScenario(resolved.string());
   if (a.width) s.outputs.width = a.width;
   if (a.height) s.outputs.height = a.height;
@@ -398,7 +399,7 @@ int RenderRun(const RenderArgs& a) {
   if (!a.camera.empty()) s.outputs.camera = a.camera;
   if (s.outputs.width % 2 || s.outputs.height % 2)
     throw std::runtime_error("--width and --height must be even (H.264 yuv420p)");
-  const TraceTable trace = TraceTable::ReadCsv((run / "trace.csv").string());
+  const TraceTable trace = TraceTable::ReadCsv(trace_path.string(), a.trace_partial);
   const TraceReplay replay(trace);
   sim::World world(s);
   const auto t0 = std::chrono::steady_clock::now();

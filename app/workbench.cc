@@ -3,11 +3,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/log.h"
+#include "app/run_folder.h"
 #include "core/model/hand_model.h"
 #include "core/scenario/controller_yaml.h"
 #include "core/sim/scene_builder.h"
@@ -17,18 +20,6 @@
 namespace inhand::app {
 namespace fs = std::filesystem;
 namespace {
-
-// writes a whole file through a temporary and a rename
-void WriteAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
 
 Vec3 RotationVector(const Eigen::Matrix3d& r) {
   const Eigen::AngleAxisd aa(r);
@@ -106,12 +97,36 @@ class Progress {
   int last_ = -1;
 };
 
-void RemoveStaleOutputs(const fs::path& dir) {
-  for (const char* name : {"trace.csv", "trace.partial.csv", "metrics.json", "manifest.json",
-                           "video.mp4", "video.partial.mp4", "scenario.resolved.yaml", "scene.xml"})
-    fs::remove(dir / name);
-  fs::remove_all(dir / "figures");
-  fs::remove_all(dir / "frames");
+std::string SignalName(int sig) {
+  switch (sig) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "signal " + std::to_string(sig);
+  }
+}
+
+// closes a video sink and gives its files the partial marker back: they play up to the point
+// the run reached, and say by their names that the run did not finish
+void CloseVideoAsPartial(std::unique_ptr<FrameSink> video) {
+  for (const auto& f : video->Close()) {
+    const fs::path p(f);
+    const fs::path partial =
+        p.parent_path() / (p.stem().string() + ".partial" + p.extension().string());
+    std::error_code ec;
+    fs::rename(p, partial, ec);
+    if (ec) throw IoError(p.string() + ": cannot rename: " + ec.message());
+  }
+}
+
+std::string HostName() {
+  char buf[256] = "";
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown host";
+  return buf;
 }
 
 }  // namespace
@@ -126,6 +141,42 @@ std::string GitRevision() {
   pclose(p);
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out.empty() ? "unknown" : out;
+}
+
+std::string CompilerName() {
+#if defined(__clang__)
+  return "Clang " __clang_version__;
+#elif defined(__GNUC__)
+  return "GCC " + std::to_string(__GNUC__) + "." + std::to_string(__GNUC_MINOR__) + "." +
+         std::to_string(__GNUC_PATCHLEVEL__);
+#else
+  return "unknown compiler";
+#endif
+}
+
+std::string EigenVersion() {
+  return std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+         std::to_string(EIGEN_MINOR_VERSION);
+}
+
+std::string SceneWithInitialKeyframe(const std::string& xml, const sim::World& world) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  auto list = [](const mjtNum* v, int n) {
+    std::string out;
+    char buf[32];
+    for (int i = 0; i < n; ++i) {
+      std::snprintf(buf, sizeof(buf), "%s%.17g", i ? " " : "", v[i]);
+      out += buf;
+    }
+    return out;
+  };
+  const std::string key = "  <keyframe>\n    <key name=\"initial\" time=\"0\" qpos=\"" +
+                          list(d->qpos, m->nq) + "\" ctrl=\"" + list(d->ctrl, m->nu) +
+                          "\"/>\n  </keyframe>\n";
+  const size_t end = xml.rfind("</mujoco>");
+  if (end == std::string::npos) throw std::runtime_error("scene has no </mujoco>");
+  return xml.substr(0, end) + key + xml.substr(end);
 }
 
 std::unique_ptr<Controller> MakeController(const scenario::Scenario& s) {
@@ -151,22 +202,32 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
   RunResult result;
   result.out_dir = options.out_dir;
   const fs::path dir(options.out_dir);
-  fs::create_directories(dir);
-  RemoveStaleOutputs(dir);
+  const std::string started = UtcNow();
+  RunFolder folder(dir,
+                   "pid " + std::to_string(getpid()) + " on " + HostName() + " since " + started +
+                       (options.command_line.empty() ? "" : ": " + options.command_line),
+                   options.replace_existing);
   const auto wall_start = std::chrono::steady_clock::now();
 
   nlohmann::ordered_json manifest;
+  manifest["status"] = "running";
   manifest["scenario"] = s.file;
   manifest["name"] = s.name;
   manifest["seed"] = s.seed;
+  manifest["duration"] = s.duration;
+  manifest["started_utc"] = started;
+  manifest["command_line"] = options.command_line;
+  manifest["overrides"] = options.overrides;
+  manifest["pid"] = getpid();
+  manifest["host"] = HostName();
   manifest["git_revision"] = GitRevision();
   manifest["inhand_version"] = INHAND_VERSION;
-  manifest["mujoco_version"] = mj_version();
-  manifest["eigen_version"] = std::to_string(EIGEN_WORLD_VERSION) + "." +
-                              std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                              std::to_string(EIGEN_MINOR_VERSION);
-  manifest["compiler"] = __VERSION__;
-  manifest["status"] = "running";
+  manifest["mujoco_version"] = mj_versionString();
+  manifest["eigen_version"] = EigenVersion();
+  manifest["compiler"] = CompilerName();
+  // first: a run killed at any later point leaves a folder that says it did not finish
+  folder.WriteManifest(manifest.dump(2) + "\n", false);
+
   std::unique_ptr<TraceWriter> trace;
   std::unique_ptr<FrameSink> video;
   try {
@@ -174,8 +235,8 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
     auto controller = MakeController(s);
     const std::string xml = sim::BuildSceneXml(s);
     sim::World world(s, xml);
-    WriteAtomically(dir / "scene.xml", xml);
-    WriteAtomically(dir / "scenario.resolved.yaml", s.ResolvedYaml());
+    WriteFileAtomically(dir / "scene.xml", SceneWithInitialKeyframe(xml, world));
+    WriteFileAtomically(dir / "scenario.resolved.yaml", s.ResolvedYaml());
     if (s.outputs.video && options.make_video) video = options.make_video(world, s, dir.string());
 
     trace = std::make_unique<TraceWriter>((dir / "trace.csv").string());
@@ -261,52 +322,75 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
         next_frame += 1.0 / s.outputs.fps;
       }
       progress.Update(truth.t);
+      result.simulated_seconds = truth.t;
       if (tick == ticks || controller->Done()) break;
+      if (options.stop && *options.stop) {
+        result.signal = *options.stop;
+        break;
+      }
       world.Step(substeps);
       result.steps += substeps;
     }
     progress.Done();
     result.simulated_seconds = world.time();
 
-    // finalise: trace, video, metrics, figures, and the manifest last
-    const std::string trace_path = trace->Finalize();
-    std::vector<std::string> files = {"scenario.resolved.yaml", "scene.xml", "trace.csv"};
-    if (video) {
-      for (const auto& f : video->Close()) files.push_back(fs::relative(f, dir).string());
-      video.reset();
+    if (result.signal) {
+      // interrupted: the complete rows and a playable video up to here, no metrics or figures
+      trace->ClosePartial();
+      if (video) CloseVideoAsPartial(std::move(video));
+      result.status = "interrupted";
+      manifest["signal"] = SignalName(result.signal);
+      char t[48];
+      std::snprintf(t, sizeof(t), " at t=%.3f s", world.time());
+      result.error = "interrupted by " + SignalName(result.signal) + t;
+    } else {
+      // finalise: trace, video, metrics, figures, and the manifest last
+      const std::string trace_path = trace->Finalize();
+      if (video) {
+        video->Close();
+        video.reset();
+      }
+      result.metrics = metrics.Numbers();
+      result.state_sequence = metrics.StateSequence();
+      WriteFileAtomically(dir / "metrics.json", MetricsJson(result.metrics, result.state_sequence));
+      if (s.outputs.figures && options.figures && options.make_figures)
+        options.make_figures(trace_path, (dir / "figures").string());
+      result.ok = true;
+      result.status = "complete";
     }
-    result.metrics = metrics.Numbers();
-    result.state_sequence = metrics.StateSequence();
-    WriteAtomically(dir / "metrics.json", MetricsJson(result.metrics, result.state_sequence));
-    files.push_back("metrics.json");
-    if (s.outputs.figures && options.figures && options.make_figures) {
-      for (const auto& f : options.make_figures(trace_path, (dir / "figures").string()))
-        files.push_back(fs::relative(f, dir).string());
-    }
-    result.ok = true;
-    manifest["status"] = "complete";
-    manifest["files"] = files;
   } catch (const std::exception& e) {
     result.ok = false;
+    result.status = "failed";
     result.error = e.what();
-    manifest["status"] = "failed";
-    manifest["error"] = e.what();
     if (video) {
       try {
-        video->Close();
-      } catch (...) {
+        CloseVideoAsPartial(std::move(video));
+      } catch (const std::exception& e) {
+        log().debug("closing the video of a failed run: {}", e.what());
       }
-      video.reset();
     }
-    if (trace) manifest["partial_trace"] = fs::path(trace->Abandon()).filename().string();
-    fs::remove(dir / "metrics.json");
+    if (trace) trace->Abandon();
+    std::error_code ec;
+    fs::remove(dir / "metrics.json", ec);
   }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  manifest["status"] = result.status;
+  if (!result.error.empty())
+    manifest[result.status == "interrupted" ? "reason" : "error"] = result.error;
+  manifest["finished_utc"] = UtcNow();
   manifest["simulated_seconds"] = result.simulated_seconds;
   manifest["physics_steps"] = result.steps;
   manifest["wall_seconds"] = result.wall_seconds;
-  WriteAtomically(dir / "manifest.json", manifest.dump(2) + "\n");
+  manifest["files"] = folder.Files();
+  try {
+    folder.WriteManifest(manifest.dump(2) + "\n", true);
+  } catch (const IoError& e) {
+    // the "running" manifest stays: the folder still says it did not finish
+    result.ok = false;
+    result.status = "failed";
+    result.error = (result.error.empty() ? "" : result.error + "; then ") + e.what();
+  }
   return result;
 }
 

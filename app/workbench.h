@@ -1,9 +1,13 @@
 // One run of a scenario, end to end: build the world and the controller, step them together,
 // stream the trace, and finalise the run folder (resolved scenario, scene, trace, metrics,
-// manifest; video and figures through the hooks). A failed run exits non-zero, keeps its trace
-// as trace.partial.csv and a manifest that says "failed" and why; nothing looks complete.
+// manifest; video and figures through the hooks). The folder's life is app/run_folder.h: it is
+// locked for the run, its manifest says "running" from the start and is rewritten at the end:
+// "complete"; "failed" and why (the trace kept as trace.partial.csv, no metrics.json); or
+// "interrupted" (a stop request between two control ticks: the trace's complete rows and a
+// playable video.partial.mp4 are kept). Nothing that did not finish looks complete.
 #pragma once
 
+#include <csignal>
 #include <functional>
 #include <memory>
 #include <string>
@@ -34,8 +38,13 @@ class FrameSink {
 
 struct RunOptions {
   std::string out_dir;
-  bool progress = false;  // progress bar on stderr
-  bool figures = true;    // write figures (as the scenario says) at the end
+  bool replace_existing = false;  // a folder holding a previous run: replace it (--force)
+  // non-zero (a signal number) asks the run to stop after the current control tick
+  const volatile std::sig_atomic_t* stop = nullptr;
+  std::string command_line;            // for the manifest
+  std::vector<std::string> overrides;  // the --set overrides, for the manifest
+  bool progress = false;               // progress bar on stderr
+  bool figures = true;                 // write figures (as the scenario says) at the end
   // builds the video sink for a world; null: no video
   std::function<std::unique_ptr<FrameSink>(const sim::World&, const scenario::Scenario&,
                                            const std::string& out_dir)>
@@ -47,6 +56,8 @@ struct RunOptions {
 
 struct RunResult {
   bool ok = false;
+  std::string status;  // "complete", "failed" or "interrupted" (as the manifest says)
+  int signal = 0;      // the stop request's signal number, when interrupted
   std::string error;
   std::string out_dir;
   double wall_seconds = 0;
@@ -57,8 +68,18 @@ struct RunResult {
 };
 
 // loads nothing: the scenario is given. Never throws for run-time failures (they are in
-// RunResult); throws for an unusable output folder.
+// RunResult, a full disk included); throws RunFolderRefused for a folder it may not use (in
+// use, or holding a previous run without replace_existing) and IoError when not even the first
+// manifest can be written.
 RunResult Run(const scenario::Scenario& s, const RunOptions& options);
+
+// the manifest's fields that describe the build: versions, compiler, git revision
+std::string CompilerName();  // e.g. "GCC 12.2.0"
+std::string EigenVersion();  // e.g. "3.4.0"
+
+// the scene of a world with a keyframe "initial" holding its current state (the run's initial
+// posture: joints, servo targets, object pose), so mujoco-simulate can load it
+std::string SceneWithInitialKeyframe(const std::string& xml, const sim::World& world);
 
 // the scenario's controller, as BuildController makes it (also validates the block)
 std::unique_ptr<Controller> MakeController(const scenario::Scenario& s);

@@ -11,6 +11,7 @@ if(NOT INHAND_CONTROLLER_ONLY)
   add_subdirectory(workbench)
   add_subdirectory(fuzz)
   add_subdirectory(sweep)
+  add_subdirectory(cli)
 endif()
 
 # the include boundaries of ARCHITECTURE.md as a test (runs in the controller-only preset too)

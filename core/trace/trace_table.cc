@@ -20,7 +20,7 @@ std::vector<std::string> SplitCsv(const std::string& line) {
 
 }  // namespace
 
-TraceTable TraceTable::ReadCsv(const std::string& path) {
+TraceTable TraceTable::ReadCsv(const std::string& path, bool drop_cut_last_row) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open trace");
   TraceTable t;
@@ -34,6 +34,11 @@ TraceTable TraceTable::ReadCsv(const std::string& path) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
+    // getline stops at the end of the file without a newline only on a cut row
+    if (drop_cut_last_row && in.eof()) {
+      t.cut_last_row_ = true;
+      break;
+    }
     const auto cells = SplitCsv(line);
     if (cells.size() != t.names_.size())
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " +

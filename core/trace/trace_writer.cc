@@ -1,8 +1,12 @@
 #include "core/trace/trace_writer.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
+#include <cstring>
 #include <stdexcept>
 
 namespace inhand {
@@ -11,13 +15,14 @@ TraceWriter::TraceWriter(std::string final_path) : final_path_(std::move(final_p
   if (final_path_.size() < 4 || final_path_.compare(final_path_.size() - 4, 4, ".csv") != 0)
     throw std::invalid_argument("trace path must end in .csv: " + final_path_);
   partial_path_ = final_path_.substr(0, final_path_.size() - 4) + ".partial.csv";
-  file_ = std::fopen(partial_path_.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot create trace " + partial_path_);
+  fd_ = open(partial_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error(partial_path_ + ": cannot create the trace: " + std::strerror(errno));
   names_.push_back("time");
   row_.push_back(0.0);
 }
 
-TraceWriter::~TraceWriter() { Close(); }
+TraceWriter::~TraceWriter() { Abandon(); }
 
 int TraceWriter::Add(const std::string& name) {
   if (header_written_) throw std::logic_error("trace column added after the first row: " + name);
@@ -58,12 +63,28 @@ void TraceWriter::WriteHeader() {
   std::string h;
   for (size_t i = 0; i < names_.size(); ++i) h += (i ? "," : "") + names_[i];
   h += '\n';
-  std::fwrite(h.data(), 1, h.size(), file_);
   header_written_ = true;
+  Write(h);
+}
+
+void TraceWriter::Write(const std::string& text) {
+  // whole rows only reach the file: a killed run leaves at most its last line cut (and
+  // without its newline), and a failed write (a full disk) is taken back to the last whole row
+  for (size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      if (ftruncate(fd_, static_cast<off_t>(bytes_)) == 0) lseek(fd_, 0, SEEK_END);
+      throw std::runtime_error(partial_path_ + ": cannot write: " + std::strerror(err));
+    }
+    done += static_cast<size_t>(n);
+  }
+  bytes_ += text.size();
 }
 
 void TraceWriter::EndRow() {
-  if (!file_) throw std::logic_error("trace already closed");
+  if (fd_ < 0) throw std::logic_error("trace already closed");
   if (!header_written_) WriteHeader();
   char buf[32];
   for (size_t i = 0; i < row_.size(); ++i) {
@@ -80,29 +101,51 @@ void TraceWriter::EndRow() {
   buffer_ += '\n';
   ++rows_;
   if (buffer_.size() > (1 << 16)) {
-    std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
-    buffer_.clear();
+    std::string out;
+    out.swap(buffer_);
+    Write(out);
   }
 }
 
 void TraceWriter::Close() {
-  if (!file_) return;
-  if (!header_written_) WriteHeader();
-  std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
-  buffer_.clear();
-  std::fclose(file_);
-  file_ = nullptr;
+  if (fd_ < 0) return;
+  const int fd = fd_;
+  try {
+    if (!header_written_) WriteHeader();
+    std::string out;
+    out.swap(buffer_);
+    Write(out);
+  } catch (...) {
+    ::close(fd);
+    fd_ = -1;
+    throw;
+  }
+  fd_ = -1;
+  if (::close(fd) != 0)
+    throw std::runtime_error(partial_path_ + ": cannot close: " + std::strerror(errno));
 }
 
 std::string TraceWriter::Finalize() {
   Close();
-  std::filesystem::rename(partial_path_, final_path_);
+  if (std::rename(partial_path_.c_str(), final_path_.c_str()) != 0)
+    throw std::runtime_error(partial_path_ + ": cannot rename to " + final_path_ + ": " +
+                             std::strerror(errno));
+  finalized_ = true;
   return final_path_;
 }
 
-std::string TraceWriter::Abandon() {
+std::string TraceWriter::ClosePartial() {
   Close();
   return partial_path_;
+}
+
+std::string TraceWriter::Abandon() noexcept {
+  try {
+    Close();
+  } catch (...) {
+    // the run has already failed; what reached the file stays
+  }
+  return finalized_ ? final_path_ : partial_path_;
 }
 
 }  // namespace inhand

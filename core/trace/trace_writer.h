@@ -1,10 +1,11 @@
 // Streams a trace to CSV as a run goes, in bounded memory: columns are declared once, then each
 // row is filled and written. The file is written as `<name>.partial.csv` and only renamed to
 // its final name by Finalize(), so a crashed or failed run never leaves a trace that looks
-// complete.
+// complete. Every write is checked (a full disk throws, naming the file and the system's
+// message), and only whole rows are handed to the file: a killed run's trace ends in complete
+// rows, or in one cut row that lacks its newline (TraceTable::ReadCsv can drop it).
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ namespace inhand {
 
 class TraceWriter {
  public:
-  // `final_path` must end in ".csv"; throws std::runtime_error if it cannot be created
+  // `final_path` must end in ".csv"; throws std::runtime_error if it cannot be created.
+  // EndRow, Finalize and ClosePartial throw std::runtime_error("PATH: cannot write: ...").
   explicit TraceWriter(std::string final_path);
   ~TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
@@ -33,8 +35,11 @@ class TraceWriter {
   void EndRow();
   // flush, close and rename to the final name; returns the final path
   std::string Finalize();
-  // flush and close, leaving the partial file for inspection; returns its path
-  std::string Abandon();
+  // flush and close, keeping the partial name (an interrupted run); returns its path
+  std::string ClosePartial();
+  // the same after a failure: flushes what it can, never throws; returns the path the rows
+  // are in (the final one if Finalize already ran)
+  std::string Abandon() noexcept;
 
   const std::vector<std::string>& names() const { return names_; }
   const std::vector<double>& row() const { return row_; }
@@ -42,15 +47,18 @@ class TraceWriter {
 
  private:
   void WriteHeader();
+  void Write(const std::string& text);
   void Close();
 
   std::string final_path_, partial_path_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
+  size_t bytes_ = 0;  // in the file: whole rows
   std::vector<std::string> names_;
   std::vector<double> row_;
   std::string buffer_;
   size_t rows_ = 0;
   bool header_written_ = false;
+  bool finalized_ = false;
 };
 
 }  // namespace inhand

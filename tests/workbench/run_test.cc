@@ -1,9 +1,19 @@
 // Whole runs: the hold scenarios' acceptance from ground truth, determinism, the snapshot of
-// the hold trace, and what a failed run leaves behind.
+// the hold trace, and what a failed, interrupted or refused run leaves behind.
 #include <gmock/gmock.h>
+#include <sys/mount.h>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
 
+#include "app/commands.h"
+#include "app/run_folder.h"
+#include "core/sim/scene_builder.h"
+#include "core/sim/world.h"
 #include "core/trace/metrics.h"
 #include "core/trace/trace_diff.h"
 #include "core/trace/trace_table.h"
@@ -14,6 +24,21 @@ namespace {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
+
+nlohmann::json Manifest(const std::string& dir) {
+  return nlohmann::json::parse(testing::ReadFile(dir + "/manifest.json"));
+}
+
+// every file under `dir` but the manifest, relative and sorted: what "files" must list
+std::vector<std::string> FilesIn(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && rel != "manifest.json") out.push_back(rel);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 class HoldTest : public ::testing::TestWithParam<std::string> {};
 
@@ -83,6 +108,8 @@ TEST(FailedRun, DivergenceStopsWithAMessageKeepsThePartialTraceAndNothingLooksCo
   EXPECT_THAT(manifest, HasSubstr("\"status\": \"failed\""));
   EXPECT_THAT(manifest, HasSubstr("diverged"));
   EXPECT_GT(TraceTable::ReadCsv(dir + "/trace.partial.csv").rows(), 10u);
+  EXPECT_EQ(Manifest(dir)["files"].get<std::vector<std::string>>(), FilesIn(dir));
+  EXPECT_FALSE(fs::exists(dir + "/" + app::kLockFile)) << "the lock goes with the run";
 }
 
 TEST(RunFolder, HoldsEverythingAndTheManifestSaysComplete) {
@@ -97,8 +124,176 @@ TEST(RunFolder, HoldsEverythingAndTheManifestSaysComplete) {
   EXPECT_THAT(manifest, HasSubstr("\"status\": \"complete\""));
   EXPECT_THAT(manifest, HasSubstr("\"seed\": 1"));
   EXPECT_THAT(manifest, HasSubstr("\"git_revision\""));
-  EXPECT_THAT(manifest, HasSubstr("\"mujoco_version\": 222"));
+  EXPECT_THAT(manifest, HasSubstr("\"mujoco_version\": \"2.2.2\""));
+  const auto j = Manifest(dir);
+  EXPECT_THAT(j["compiler"].get<std::string>(), ::testing::MatchesRegex("(GCC|Clang) .*[0-9]"));
+  EXPECT_THAT(j["started_utc"].get<std::string>(),
+              ::testing::MatchesRegex("20[0-9][0-9]-[0-9][0-9]-[0-9][0-9]T[0-9:]+Z"));
+  EXPECT_EQ(j["overrides"], nlohmann::json::array());
+  EXPECT_EQ(j["files"].get<std::vector<std::string>>(), FilesIn(dir));
+  EXPECT_FALSE(fs::exists(dir + "/" + app::kLockFile));
   EXPECT_FALSE(fs::exists("MUJOCO_LOG.TXT"));
+}
+
+TEST(RunFolder, ARunIntoAFolderAnotherRunHoldsIsRefusedNamingTheHolder) {
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"duration=0.2"});
+  const std::string dir = testing::FreshDir("held");
+  {
+    const app::RunFolder other(dir, "pid 4242 on somewhere: inhand run x.yaml", false);
+    try {
+      testing::RunQuiet(s, dir);
+      FAIL() << "a held folder must be refused";
+    } catch (const app::RunFolderRefused& e) {
+      EXPECT_THAT(e.what(), HasSubstr("in use by another run (pid 4242 on somewhere"));
+    }
+    const app::RunFolderState st = app::ReadRunFolder(dir);
+    EXPECT_FALSE(st.has_manifest);
+    EXPECT_FALSE(fs::exists(dir + "/trace.partial.csv")) << "the refused run wrote nothing";
+  }
+  EXPECT_TRUE(testing::RunQuiet(s, dir).ok) << "free again once the holder is gone";
+}
+
+TEST(RunFolder, APreviousRunIsRefusedUnlessReplaced) {
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"duration=0.2"});
+  const std::string dir = testing::FreshDir("again");
+  ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
+  std::ofstream(dir + "/video.mp4") << "a previous run's video";
+  std::ofstream(dir + "/notes.txt") << "the user's own file";
+  try {
+    testing::RunQuiet(s, dir);
+    FAIL() << "a folder holding a run must be refused";
+  } catch (const app::RunFolderRefused& e) {
+    EXPECT_THAT(e.what(), HasSubstr("holds a previous run (complete); pass --force"));
+  }
+  EXPECT_TRUE(fs::exists(dir + "/video.mp4")) << "a refused run deletes nothing";
+  app::RunOptions o;
+  o.out_dir = dir;
+  o.figures = false;
+  o.replace_existing = true;
+  ASSERT_TRUE(app::Run(s, o).ok);
+  EXPECT_FALSE(fs::exists(dir + "/video.mp4")) << "--force removes the previous run's outputs";
+  EXPECT_TRUE(fs::exists(dir + "/notes.txt")) << "and only those";
+  EXPECT_THAT(Manifest(dir)["files"].get<std::vector<std::string>>(),
+              ::testing::Not(::testing::Contains("notes.txt")));
+}
+
+TEST(RunFolder, AStopRequestEndsTheRunAfterATickWithItsCompleteRowsAndAnInterruptedManifest) {
+  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"));
+  const std::string dir = testing::FreshDir("stop");
+  volatile std::sig_atomic_t stop = 0;
+  std::atomic<bool> done = false;
+  // a signal handler would set it the same way, at any moment of the loop
+  std::thread stopper([&] {
+    while (!done && !fs::exists(dir + "/trace.partial.csv"))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop = SIGTERM;
+  });
+  app::RunOptions o;
+  o.out_dir = dir;
+  o.figures = false;
+  o.stop = &stop;
+  const auto r = app::Run(s, o);
+  done = true;
+  stopper.join();
+  ASSERT_EQ(r.status, "interrupted") << r.error;
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.signal, SIGTERM);
+  EXPECT_LT(r.simulated_seconds, s.duration);
+  const auto j = Manifest(dir);
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_EQ(j["signal"], "SIGTERM");
+  EXPECT_EQ(j["files"].get<std::vector<std::string>>(), FilesIn(dir));
+  EXPECT_FALSE(fs::exists(dir + "/metrics.json"));
+  EXPECT_FALSE(fs::exists(dir + "/trace.csv"));
+  // every row is whole, and the last one is the time reached
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.partial.csv");
+  ASSERT_GT(t.rows(), 0u);
+  EXPECT_DOUBLE_EQ(t.time().back(), j["simulated_seconds"].get<double>());
+  const app::RunFolderState st = app::ReadRunFolder(dir);
+  EXPECT_THAT(st.Describe(), HasSubstr("interrupted by SIGTERM at t="));
+  EXPECT_EQ(st.trace.filename(), "trace.partial.csv");
+}
+
+TEST(RunFolder, AFolderWhoseRunWasKilledSaysSo) {
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"), {"duration=0.2"});
+  const std::string dir = testing::FreshDir("killed");
+  ASSERT_TRUE(testing::RunQuiet(s, dir).ok);
+  // what SIGKILL after metrics.json leaves: the first manifest, a lock file nobody holds
+  auto j = Manifest(dir);
+  j["status"] = "running";
+  std::ofstream(dir + "/manifest.json") << j.dump(2);
+  std::ofstream(dir + "/" + app::kLockFile) << "pid 1 on here since then\n";
+  const app::RunFolderState st = app::ReadRunFolder(dir);
+  EXPECT_FALSE(st.complete());
+  EXPECT_FALSE(st.in_progress);
+  EXPECT_THAT(st.Describe(), HasSubstr("no process holds the folder (killed or crashed)"));
+  // while a run holds it, it is "still running"
+  fs::remove(dir + "/" + app::kLockFile);
+  fs::remove(dir + "/manifest.json");
+  {
+    app::RunFolder live(dir, "pid 77 on here", true);
+    live.WriteManifest(j.dump(2), false);
+    EXPECT_THAT(app::ReadRunFolder(dir).Describe(), HasSubstr("still running (pid 77 on here)"));
+  }
+}
+
+// A full disk: a tmpfs of 512 KiB (root only; skipped with a message elsewhere) fills while the
+// trace streams. The run fails with exit 1 naming the file and the system's message, and its
+// manifest (written from the lock file's space reserve) lists exactly the files there.
+TEST(RunFolder, AFullDiskFailsTheRunWithTheFileAndTheSystemsMessage) {
+  const std::string mnt = testing::FreshDir("tmpfs");
+  if (mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=512k") != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (" << std::strerror(errno)
+                 << "; needs root): the full-disk test did not run";
+  struct Unmount {
+    std::string path;
+    ~Unmount() { umount2(path.c_str(), MNT_DETACH); }
+  } unmount{mnt};
+  const std::string dir = mnt + "/run";
+  app::RunArgs a;
+  a.scenario = testing::Source("scenarios/paper/hold_sphere.yaml");
+  a.out = dir;
+  a.quiet = true;
+  ::testing::internal::CaptureStderr();
+  const int rc = app::CmdRun(a);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(rc, 1) << err;
+  EXPECT_THAT(err, HasSubstr(dir + "/trace.partial.csv: cannot write: No space left on device"));
+  const auto j = Manifest(dir);
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_THAT(j["error"].get<std::string>(), HasSubstr("No space left on device"));
+  EXPECT_EQ(j["files"].get<std::vector<std::string>>(), FilesIn(dir));
+  EXPECT_THAT(j["files"].get<std::vector<std::string>>(), ::testing::Contains("trace.partial.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/metrics.json"));
+  // the partial trace holds whole rows only
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.partial.csv", true);
+  EXPECT_GT(t.rows(), 0u);
+  EXPECT_FALSE(t.cut_last_row());
+}
+
+// export-scene and the run's scene.xml carry a keyframe "initial": MuJoCo loads it back as the
+// hand's initial posture (joints and servo targets) with the object where the run starts it
+TEST(Scene, KeyframeInitialHoldsTheRunsInitialPosture) {
+  const auto s = testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"));
+  const std::string xml = sim::BuildSceneXml(s);
+  const sim::World world(s, xml);
+  const sim::ModelPtr m = sim::CompileXml(app::SceneWithInitialKeyframe(xml, world));
+  ASSERT_EQ(m->nkey, 1);
+  EXPECT_STREQ(m->names + m->name_keyadr[0], "initial");
+  for (int i = 0; i < m->nq; ++i) EXPECT_EQ(m->key_qpos[i], world.data()->qpos[i]) << i;
+  for (Finger f : kAllFingers)
+    for (int j = 0; j < kJointsPerFinger; ++j) {
+      const int k = Index(f) * kJointsPerFinger + j;
+      const int jnt = mj_name2id(m.get(), mjOBJ_JOINT, sim::SceneNames::Joint(f, j).c_str());
+      const int act = mj_name2id(m.get(), mjOBJ_ACTUATOR, sim::SceneNames::Joint(f, j).c_str());
+      EXPECT_EQ(m->key_qpos[m->jnt_qposadr[jnt]], s.hand.q_initial[k]) << k;
+      EXPECT_EQ(m->key_ctrl[act], s.hand.q_initial[k]) << k;
+    }
+  EXPECT_NE(s.hand.q_initial, JointVector::Zero()) << "a posture that is not the straight hand";
 }
 
 }  // namespace

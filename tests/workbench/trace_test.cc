@@ -94,5 +94,66 @@ TEST(TraceDiff, MissingColumnsAndLengthMismatchAreDifferences) {
   EXPECT_THAT(r.notes.front(), HasSubstr("'obj/x' is in the golden trace but missing"));
 }
 
+TEST(TraceTable, ACutLastRowIsDroppedOnlyWhenAskedAndSaid) {
+  const std::string dir = testing::FreshDir("cut");
+  std::ofstream(dir + "/t.partial.csv") << "time,a\n0,1\n0.1,2\n0.2,3.14";  // killed mid-row
+  const TraceTable t = TraceTable::ReadCsv(dir + "/t.partial.csv", true);
+  EXPECT_EQ(t.rows(), 2u);
+  EXPECT_TRUE(t.cut_last_row());
+  EXPECT_EQ(t.Column("a").back(), 2.0);
+  std::ofstream(dir + "/t.csv") << "time,a\n0,1\n0.1,2\n";
+  EXPECT_FALSE(TraceTable::ReadCsv(dir + "/t.csv", true).cut_last_row());
+  EXPECT_EQ(TraceTable::ReadCsv(dir + "/t.csv", true).rows(), 2u);
+}
+
+// every k-th row of `full`, as the snapshot goldens keep them
+TraceTable Decimate(const TraceTable& full, size_t k) {
+  TraceTable out;
+  for (size_t c = 0; c < full.cols(); ++c) {
+    std::vector<double> v;
+    for (size_t i = 0; i < full.rows(); i += k) v.push_back(full.Column(c)[i]);
+    out.AddColumn(full.names()[c], v);
+  }
+  return out;
+}
+
+TEST(TraceDiff, AlignsRowsByTimeSoADecimatedGoldenChecksAFullRateTrace) {
+  const TraceTable full = Synthetic(0.5, 0.01), golden = Decimate(Synthetic(0.5, 0.01), 25);
+  const auto r = DiffTraces(full, golden, {});
+  EXPECT_TRUE(r.equal) << r.summary;
+  EXPECT_EQ(r.rows_compared, golden.rows());
+  EXPECT_EQ(r.rows_interpolated, 0u) << "the golden's times are the trace's own";
+  // and the other way round: a decimated trace (t = 0, 0.11, .. 0.99) against a full-rate
+  // golden, interpolated (the sine's chord error over 0.11 s stays below 0.2)
+  const auto back = DiffTraces(Decimate(full, 11), full, ParseTolerances("*=0.2"));
+  EXPECT_TRUE(back.equal) << back.summary;
+  EXPECT_GT(back.rows_interpolated, 0u);
+  // a change between two golden rows still shows where the golden has a row
+  const auto d = DiffTraces(Synthetic(1.0, 0), golden, {});
+  EXPECT_FALSE(d.equal);
+  EXPECT_THAT(d.summary, HasSubstr("first divergence at t=0.5 s (golden row 3)"));
+}
+
+TEST(TraceDiff, TracesThatSpanDifferentTimesDiffer) {
+  const TraceTable golden = Synthetic(1.0, 0);  // t = 0 .. 0.99
+  TraceTable shorter;
+  for (size_t c = 0; c < golden.cols(); ++c)
+    shorter.AddColumn(golden.names()[c],
+                      std::vector<double>(golden.Column(c).begin(), golden.Column(c).begin() + 50));
+  const auto r = DiffTraces(shorter, golden, {});
+  EXPECT_FALSE(r.equal);
+  EXPECT_THAT(r.summary, HasSubstr("50 golden rows lie outside the trace's time span"));
+  const auto longer = DiffTraces(golden, Decimate(shorter, 1), {});
+  EXPECT_FALSE(longer.equal);
+  EXPECT_THAT(longer.summary, HasSubstr("the trace covers more time than the golden"));
+}
+
+TEST(TraceDiff, SaysHowManyColumnsWereHeldToTheDefaultTolerance) {
+  const auto r = DiffTraces(Synthetic(1.0, 0), Synthetic(1.0, 0), ParseTolerances("obj/*=1"));
+  EXPECT_EQ(r.columns_at_default, 1u);  // finger/T/force (time is not counted)
+  EXPECT_THAT(r.notes.back(), HasSubstr("1 columns no --tol entry names were held to the default "
+                                        "tolerance 1e-09"));
+}
+
 }  // namespace
 }  // namespace inhand
