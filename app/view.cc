@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/run_folder.h"
 #include "app/video_sink.h"
 #include "app/workbench.h"
 #include "core/scenario/scenario.h"
@@ -172,8 +173,8 @@ class LiveSource final : public Source {
 
 class ReplaySource final : public Source {
  public:
-  ReplaySource(const scenario::Scenario& s, const std::string& trace_path)
-      : s_(s), trace_(TraceTable::ReadCsv(trace_path)), replay_(trace_), world_(s_) {
+  ReplaySource(const scenario::Scenario& s, const std::string& trace_path, bool partial)
+      : s_(s), trace_(TraceTable::ReadCsv(trace_path, partial)), replay_(trace_), world_(s_) {
     if (trace_.rows() == 0) throw std::runtime_error(trace_path + ": the trace is empty");
     Seek(trace_.time().front());
   }
@@ -704,10 +705,11 @@ int CmdView(const ViewArgs& a) {
     for (const auto& o : a.sets) overrides.push_back(scenario::ParseOverride(o));
     if (fs::is_directory(a.target)) {
       const fs::path run(a.target);
-      if (!fs::is_regular_file(run / "trace.csv"))
-        throw std::runtime_error(a.target + ": no trace.csv (not a finished run)");
+      const TraceToRead trace = LocateTrace(a.target, "view");  // says if the run did not finish
+      if (!fs::is_regular_file(trace.path))
+        throw std::runtime_error(a.target + ": no trace.csv or trace.partial.csv to replay");
       s = scenario::LoadScenario((run / "scenario.resolved.yaml").string(), overrides);
-      source = std::make_unique<ReplaySource>(s, (run / "trace.csv").string());
+      source = std::make_unique<ReplaySource>(s, trace.path, trace.partial);
     } else {
       s = scenario::LoadScenario(a.target, overrides);
       source = std::make_unique<LiveSource>(s);
