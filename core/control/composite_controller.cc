@@ -55,7 +55,7 @@ Vec3 CompositeController::Hybrid(FingerLawState* s, const Vec3& tip, const Vec3&
                                  const Vec3& n, double f_des, double f, double dt) const {
   const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity() - n * n.transpose();
   const Vec3 step = tangent * (config_.tangent_gain * dt * (goal - s->x_ref));
-  s->x_ref += Bounded(step, config_.max_speed * dt);
+  s->x_ref += Bounded(step, config_.slide_speed * dt);
   // the normal part of x_ref stays on the surface the tip is at; the force channel does depth
   s->x_ref -= n * n.dot(s->x_ref - tip);
   BoundLead(s, tip);

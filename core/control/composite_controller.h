@@ -25,7 +25,8 @@ struct CompositeConfig {
   double max_force_offset = 0.02;  // bound on |Kf e + Ki ∫e| (anti-windup) [m]
   double max_lead = 0.008;         // bound on |x_ref - tip| [m]
   double tangent_gain = 3.0;       // hybrid tangent-plane position gain [1/s]
-  double max_speed = 0.04;         // reference speed bound, position and hybrid laws [m/s]
+  double max_speed = 0.04;         // reference speed bound, position law [m/s]
+  double slide_speed = 0.04;       // reference speed bound, hybrid law (sliding back) [m/s]
   // composite law: the position feedback moves x_ref in the contact tangent plane only
   bool tangential_feedback = true;
 };

@@ -210,6 +210,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   k.max_lead = comp.Double("max_lead", k.max_lead, Range::OpenClosed(0, 0.2));
   k.tangent_gain = comp.Double("tangent_gain", k.tangent_gain, Range::Closed(0, 1000));
   k.max_speed = comp.Double("max_speed", k.max_speed, Range::OpenClosed(0, 5));
+  k.slide_speed = comp.Double("slide_speed", k.max_speed, Range::OpenClosed(0, 5));
   comp.Finish();
 
   const Reader ik = r.MapOr("ik");

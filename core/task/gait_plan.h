@@ -49,6 +49,9 @@ struct GaitLimits {
   // so it stays on the fingertip pad [rad]
   double min_pad_angle = 75 * M_PI / 180;
   double min_step_duration = 0.2;  // a rotation step takes at least [s]
+  // a rotate task's guards (explorer let go, re-grip settled) hold this long instead of the
+  // convergence dwell: the forces settle within ~0.05 s of a switch [s]
+  double guard_dwell = 0.05;
 };
 
 struct GaitPlan {

@@ -22,6 +22,7 @@ void ManipulationController::Reset(const SensorFrame& first) {
   local_.Reset(first);
   if (config_.grasp.has_posture) local_.SetPosture(config_.grasp.posture);
   phase_ = kPhaseApproach;
+  convergence_ = config_.convergence;
   phase_t_ = task_t_ = action_t_ = first.t;
   stable_since_ = settle_since_ = -1.0;
   task_index_ = 0;
@@ -84,7 +85,7 @@ FingerView ManipulationController::View(const SensorFrame& frame, Finger f) cons
 }
 
 std::unique_ptr<FingerPrimitive> ManipulationController::Grip(bool manipulating) const {
-  return std::make_unique<FingerCompositeControl>(-1.0, manipulating, config_.convergence);
+  return std::make_unique<FingerCompositeControl>(-1.0, manipulating, convergence_);
 }
 
 void ManipulationController::SetManipulating(const std::array<bool, kNumFingers>& fingers) {
@@ -146,6 +147,7 @@ void ManipulationController::NextTask(const SensorFrame& frame) {
 
 void ManipulationController::StartTask(const SensorFrame& frame) {
   task_t_ = frame.t;
+  convergence_ = config_.convergence;
   settle_since_ = -1.0;
   // every task starts from a four-finger grip holding the set pose
   for (int i = 0; i < kNumFingers; ++i)
@@ -188,6 +190,9 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
         if (grasp_gait_.valid) p = RotateAbout(p, centre, grasp_gait_.axis, -grasp_gait_.offset[i]);
         comfortable_[i] = gait_.valid ? RotateAbout(p, centre, gait_.axis, gait_.offset[i]) : p;
       }
+      period_start_ = frame.t;
+      overhead_ = -1.0;
+      if (s.rotate) convergence_.dwell = config_.gait.guard_dwell;
       regrasp_ = RegraspPlanner(rc);
       regrasp_.Start();
       regrasp_active_ = true;
@@ -233,12 +238,12 @@ void ManipulationController::StartRegraspAction(const SensorFrame& frame) {
     const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
     if (i == a.explorer && a.kind == ActionKind::kExplore) {
       // touch with the small force where it is
-      primitive_[i] = std::make_unique<FingerHybridControl>(
-          tip, config_.explore_force, config_.convergence, config_.explore_ramp);
+      primitive_[i] = std::make_unique<FingerHybridControl>(tip, config_.explore_force,
+                                                            convergence_, config_.explore_ramp);
     } else if (i == a.explorer && a.kind == ActionKind::kRotate) {
       // slide back to the comfortable contact while the others rotate
       primitive_[i] = std::make_unique<FingerHybridControl>(comfortable_[i], config_.explore_force,
-                                                            config_.convergence);
+                                                            convergence_);
     } else if (primitive_[i]->role() != FingerRole::kGrip) {
       primitive_[i] = Grip(true);
     }
@@ -271,6 +276,10 @@ void ManipulationController::StepRegrasp(const SensorFrame& frame) {
   if (a.explorer >= 0) {
     const bool conv = primitive_[a.explorer]->Converged();
     e.explorer_settled = conv;
+    // at speed (rotate tasks), the others rotate as soon as the explorer has let go; it
+    // settles on its small force while they do
+    const auto* h = dynamic_cast<const FingerHybridControl*>(primitive_[a.explorer].get());
+    if (s.rotate && a.kind == ActionKind::kExplore && h && h->Released()) e.explorer_settled = true;
     e.explorer_at_goal = conv;
     e.grip_settled = conv && primitive_[a.explorer]->role() == FingerRole::kGrip;
   }
@@ -279,11 +288,24 @@ void ManipulationController::StepRegrasp(const SensorFrame& frame) {
   e.timeout = frame.t - action_t_ > budget;
   if (!regrasp_.Update(e)) return;
   if (a.kind == ActionKind::kRotate) FinishMotion();
+  if (s.rotate && a.kind == ActionKind::kGrip) AdaptStepDuration(frame);
   if (regrasp_.done()) {
     action_t_ = frame.t;
     return;
   }
   StartRegraspAction(frame);
+}
+
+void ManipulationController::AdaptStepDuration(const SensorFrame& frame) {
+  // a period (explore, rotate, grip) took `period`, of which the rotation step_duration_: what
+  // else it took (settling, sliding back, re-gripping) comes off the next steps, so the mean
+  // rate is the commanded one as far as the shortest step allows
+  const double period = frame.t - period_start_;
+  const double waited = std::max(0.0, period - step_duration_);
+  overhead_ = overhead_ < 0 ? waited : 0.5 * (overhead_ + waited);
+  const double target = gait_.step / config_.tasks[task_index_].command.rate;
+  step_duration_ = std::max(config_.gait.min_step_duration, target - overhead_);
+  period_start_ = frame.t;
 }
 
 void ManipulationController::StartPTask(const SensorFrame& frame, Finger f) {

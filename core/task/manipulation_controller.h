@@ -110,6 +110,8 @@ class ManipulationController final : public Controller {
   // the gait a regrasp task asks for, planned from the set (neutral) grasp
   GaitPlan PlanTaskGait(const TaskSpec& s) const;
   void StartRegraspAction(const SensorFrame& frame);
+  // rotate tasks: the next rotation steps shortened by what the last period waited
+  void AdaptStepDuration(const SensorFrame& frame);
   void StepRegrasp(const SensorFrame& frame);
   void StartPTask(const SensorFrame& frame, Finger f);
   void StepCTask(const SensorFrame& frame);
@@ -158,6 +160,8 @@ class ManipulationController final : public Controller {
   GaitPlan grasp_gait_;
   std::array<Vec3, kNumFingers> comfortable_{};  // palm frame, this gait task
   double step_duration_ = 1.0;
+  ConvergenceConfig convergence_;  // the running task's (a rotate task's guards dwell shorter)
+  double period_start_ = 0.0, overhead_ = -1.0;  // [s]; overhead < 0: none measured yet
   // ctask
   std::array<size_t, kNumFingers> ptask_index_{};
   std::array<double, kNumFingers> ptask_t_{};

@@ -108,6 +108,11 @@ FingerAssignment FingerHybridControl::Assign(const FingerView& v) {
   const double band =
       std::max(convergence_.force_tolerance * f_set, convergence_.force_tolerance_abs);
   const bool settled = v.t - start_t_ >= ramp_ && std::abs(filtered_ - f_set) <= band;
+  const bool released = v.t - start_t_ >= ramp_ && filtered_ <= f_set + band;
+  if (!released)
+    released_since_ = -1.0;
+  else if (released_since_ < 0)
+    released_since_ = v.t;
   // at the goal in the tangent plane (the normal offset is the surface's business)
   Vec3 d = goal_ - v.tip;
   if (!v.direction.isZero()) d -= v.direction * v.direction.dot(d);

@@ -118,8 +118,13 @@ class FingerHybridControl final : public FingerPrimitive {
   void set_goal(const Vec3& g) { goal_ = g; }
   // the force asked for at time t (the ramp's value while it runs)
   double ForceAt(double t) const;
+  // the finger has let go: its low-passed force at or below the set force's band (touching
+  // lightly or lifted) for the dwell time, the ramp done. The others may move the object then.
+  bool Released() const { return released_since_ >= 0 && last_t_ - released_since_ >= dwell(); }
 
  private:
+  double dwell() const { return convergence_.dwell; }
+  double released_since_ = -1.0;
   Vec3 goal_;
   double force_;
   double ramp_ = 0.0;

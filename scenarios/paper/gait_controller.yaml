@@ -49,8 +49,12 @@ controller:
     force_i: 0.08
     max_force_offset: 0.02
     max_lead: 0.008
-    tangent_gain: 3.0
-    max_speed: 0.04
+    max_speed: 0.04            # free motion and re-approach (0.08: contingency_push_far drops)
+    # the explorer slides back ~2 cm per period: at 3/s and 4 cm/s that alone took 0.75 s, the
+    # longest part of a period (gait_sphere about +x at 0.3 rad/s: 0.12 -> 0.25 rad/s with
+    # these and the rotate task's 0.05 s guard dwell)
+    tangent_gain: 10.0
+    slide_speed: 0.08
   ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
   convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
   grasp:
