@@ -133,9 +133,16 @@ int CmdRun(const RunArgs& a) {
     std::printf("%s: %.2f s simulated in %.2f s wall (%.1fx real time), %zu steps\n",
                 s.name.c_str(), r.simulated_seconds, r.wall_seconds,
                 r.simulated_seconds / std::max(r.wall_seconds, 1e-9), r.steps);
-    for (const auto& [k, v] : r.metrics) std::printf("  %-48s %.6g\n", k.c_str(), v);
+    for (const auto& [k, v] : r.metrics)
+      std::printf("  %-48s %s\n", k.c_str(), MetricText(v).c_str());
     if (!r.state_sequence.empty()) std::printf("  state sequence: %s\n", r.state_sequence.c_str());
     std::printf("outputs in %s\n", r.out_dir.c_str());
+  }
+  // a run that completed but did not end well (dropped, stuck, never released) failed
+  if (r.outcome.status != "ok") {
+    std::fprintf(stderr, "inhand: outcome %s at %.3f s: %s\n", r.outcome.status.c_str(),
+                 r.outcome.time, r.outcome.reason.c_str());
+    return kExitFailed;
   }
   return 0;
 }

@@ -29,7 +29,7 @@ Vec3 RotationVector(const Eigen::Matrix3d& r) {
 // the columns of trace.csv (core/trace/COLUMNS.md), in one place
 struct TraceColumns {
   int pos, quat, vel, angvel, rel_rot, cum_rot, est_pos, est_quat, tgt_pos, tgt_quat, des_rot,
-      des_trans, active, motion_id, state, phase, holding, other;
+      des_trans, active, motion_id, state, phase, fault, pending, holding, other;
   struct Finger {
     int contact, force, force_true, force_des, point, point_true, role, primitive;
   };
@@ -53,6 +53,8 @@ struct TraceColumns {
     motion_id = w.Add("task/motion_id");
     state = w.Add("task/state");
     phase = w.Add("task/phase");
+    fault = w.Add("task/fault");
+    pending = w.Add("task/pending");
     for (inhand::Finger fi : kAllFingers) {
       const std::string p = std::string("finger/") + Letter(fi) + "/";
       auto& c = f[Index(fi)];
@@ -184,15 +186,14 @@ std::unique_ptr<Controller> MakeController(const scenario::Scenario& s) {
   return scenario::BuildController(*s.controller, model);
 }
 
-std::string MetricsJson(const std::vector<std::pair<std::string, double>>& metrics,
-                        const std::string& state_sequence) {
+std::string MetricsJson(const MetricList& metrics, const std::string& state_sequence) {
   nlohmann::ordered_json j;
   for (const auto& [key, value] : metrics) {
     nlohmann::ordered_json* node = &j;
     size_t start = 0;
     for (size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1)
       node = &(*node)[key.substr(start, dot - start)];
-    (*node)[key.substr(start)] = value;
+    std::visit([&](const auto& v) { (*node)[key.substr(start)] = v; }, value);
   }
   if (!state_sequence.empty()) j["regrasp"]["state_sequence"] = state_sequence;
   return j.dump(2) + "\n";
@@ -241,7 +242,9 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
 
     trace = std::make_unique<TraceWriter>((dir / "trace.csv").string());
     const TraceColumns c(*trace);
-    MetricsAccumulator metrics(trace->names());
+    MetricsOptions metrics_options;
+    metrics_options.timestep = s.physics.timestep;
+    MetricsAccumulator metrics(trace->names(), metrics_options);
 
     const int substeps = s.steps_per_control();
     const double control_dt = substeps * s.physics.timestep;
@@ -275,7 +278,9 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
       cum += RotationVector(r * r_prev.transpose());
       r_prev = r;
 
-      if (tick % s.outputs.trace_decimation == 0) {
+      // the last row is always written: it carries how the run ended
+      const bool last = tick == ticks || controller->Done();
+      if (tick % s.outputs.trace_decimation == 0 || last) {
         TraceWriter& w = *trace;
         w.Set(0, truth.t);
         w.SetVec3(c.pos, truth.object.translation());
@@ -295,6 +300,8 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
         w.Set(c.motion_id, cmd.motion_id);
         w.Set(c.state, cmd.task_state);
         w.Set(c.phase, cmd.task_phase);
+        w.Set(c.fault, cmd.fault);
+        w.Set(c.pending, cmd.pending);
         for (int i = 0; i < kNumFingers; ++i) {
           const auto& fc = c.f[i];
           w.Set(fc.contact, frame.tactile[i].in_contact);
@@ -323,7 +330,7 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
       }
       progress.Update(truth.t);
       result.simulated_seconds = truth.t;
-      if (tick == ticks || controller->Done()) break;
+      if (last) break;
       if (options.stop && *options.stop) {
         result.signal = *options.stop;
         break;
@@ -350,7 +357,8 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
         video->Close();
         video.reset();
       }
-      result.metrics = metrics.Numbers();
+      result.metrics = metrics.Values();
+      result.outcome = metrics.outcome();
       result.state_sequence = metrics.StateSequence();
       WriteFileAtomically(dir / "metrics.json", MetricsJson(result.metrics, result.state_sequence));
       if (s.outputs.figures && options.figures && options.make_figures)
@@ -376,6 +384,13 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   manifest["status"] = result.status;
+  if (result.status == "complete") {
+    const Outcome& o = result.outcome;
+    manifest["outcome"] = {
+        {"status", o.status},
+        {"time_s", o.time < 0 ? nlohmann::json(nullptr) : nlohmann::json(o.time)},
+        {"reason", o.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.reason)}};
+  }
   if (!result.error.empty())
     manifest[result.status == "interrupted" ? "reason" : "error"] = result.error;
   manifest["finished_utc"] = UtcNow();

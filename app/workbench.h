@@ -16,6 +16,7 @@
 #include "core/scenario/scenario.h"
 #include "core/sim/world.h"
 #include "core/task/controller.h"
+#include "core/trace/metrics.h"
 
 namespace inhand::app {
 
@@ -55,7 +56,7 @@ struct RunOptions {
 };
 
 struct RunResult {
-  bool ok = false;
+  bool ok = false;  // the run completed (its outcome may still be a failure, see `outcome`)
   std::string status;  // "complete", "failed" or "interrupted" (as the manifest says)
   int signal = 0;      // the stop request's signal number, when interrupted
   std::string error;
@@ -63,7 +64,8 @@ struct RunResult {
   double wall_seconds = 0;
   double simulated_seconds = 0;
   size_t steps = 0;
-  std::vector<std::pair<std::string, double>> metrics;
+  MetricList metrics;
+  Outcome outcome;  // ok, dropped, stuck, never_released (ground truth and controller faults)
   std::string state_sequence;
 };
 
@@ -85,8 +87,7 @@ std::string SceneWithInitialKeyframe(const std::string& xml, const sim::World& w
 std::unique_ptr<Controller> MakeController(const scenario::Scenario& s);
 
 // metrics.json text for a metrics list and state sequence
-std::string MetricsJson(const std::vector<std::pair<std::string, double>>& metrics,
-                        const std::string& state_sequence);
+std::string MetricsJson(const MetricList& metrics, const std::string& state_sequence);
 
 // git revision of the source tree this binary was built from ("unknown" if none)
 std::string GitRevision();

@@ -82,6 +82,10 @@ struct ControlCommand {
   // the target object pose O' the controller steers to this tick (palm frame, its own estimate)
   bool target_valid = false;
   Pose target = Pose::Identity();
+  // how the controller's work stands: a phase that ran past its timeout (code, core/task/
+  // phases.h; 0 none), and whether tasks it was given are still unfinished
+  int fault = 0;
+  bool pending = false;
 };
 
 }  // namespace inhand

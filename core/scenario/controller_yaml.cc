@@ -158,6 +158,8 @@ TaskSpec ReadTask(const Reader& r) {
     s.ctask = ReadCTask(r);
     s.name = s.ctask.name.empty() ? "ctask" : s.ctask.name;
   }
+  // default: the task's nominal time plus a margin (the value used is in the resolved file)
+  s.timeout = r.Double("timeout", DefaultTimeout(s), Range::OpenClosed(0, 1e5));
   r.Finish();
   return s;
 }
@@ -186,6 +188,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   c.auto_replan = r.Bool("auto_replan", c.auto_replan);
   c.replan_delay = r.Double("replan_delay", c.replan_delay, Range::Closed(0, 10));
   c.replan_retry = r.Double("replan_retry", c.replan_retry, Range::OpenClosed(0, 10));
+  c.replan_timeout = r.Double("replan_timeout", c.replan_timeout, Range::OpenClosed(0, 600));
 
   const Reader pos = r.MapOr("position");
   l.position.max_step_rotation =
@@ -246,6 +249,12 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   c.grasp.overshoot = g.Double("overshoot", c.grasp.overshoot, Range::Closed(0, 0.1));
   c.grasp.stable_time = g.Double("stable_time", c.grasp.stable_time, Range::Closed(0, 60));
   c.grasp.release_wait = g.Double("release_wait", c.grasp.release_wait, Range::Closed(0, 60));
+  c.grasp.timeout = g.Double("timeout", c.grasp.timeout, Range::OpenClosed(0, 600));
+  c.grasp.release_timeout =
+      g.Double("release_timeout", std::max(c.grasp.release_timeout, c.grasp.release_wait),
+               Range::OpenClosed(0, 600));
+  if (c.grasp.release_timeout < c.grasp.release_wait)
+    g.FailAt("release_timeout", "must not be shorter than release_wait");
   if (g.Has("posture")) {
     CheckFingerKeys(g.MapOr("posture"));
     c.grasp.has_posture = true;

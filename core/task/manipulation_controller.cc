@@ -11,8 +11,47 @@ constexpr std::array<bool, kNumFingers> kAll = {true, true, true, true};
 constexpr int kMaxReapproachRetries = 3;
 // a finger that has not reached its pre-point after this long approaches from where it is [s]
 constexpr double kMaxPreApproachTime = 1.0;
+// a task's default timeout is its nominal time plus this: room for replan pauses and the
+// settling a motion may need, short enough that a hung run ends within seconds of it [s]
+constexpr double kTaskTimeoutMargin = 10.0;
 
 }  // namespace
+
+double DefaultTimeout(const TaskSpec& task) {
+  double nominal = 0.0;
+  switch (task.kind) {
+    case TaskSpec::Kind::kHold:
+      nominal = task.duration;
+      break;
+    case TaskSpec::Kind::kManipulate:
+      for (const MotionWaypoint& w : task.motion) nominal += w.duration;
+      nominal += task.settle;
+      break;
+    case TaskSpec::Kind::kRegrasp: {
+      if (task.rotate && task.command.rate > 0) {
+        // the command's own time (its rate is the mean over the whole gait), half again
+        nominal = 1.5 * std::abs(task.command.angle) / task.command.rate + task.final_hold;
+        break;
+      }
+      // every action at its own timeout: the FSM plan has at most 4 actions per explorer
+      const int actions = task.regrasp.cycles * kNumFingers * 4;
+      nominal = actions * (task.action_timeout + task.step_duration) + task.final_hold;
+      break;
+    }
+    case TaskSpec::Kind::kCTask: {
+      for (const MotionWaypoint& w : task.ctask.motion) nominal += w.duration;
+      double longest = 0.0;
+      for (const auto& seq : task.ctask.fingers) {
+        double sum = 0.0;
+        for (const PTask& p : seq) sum += p.duration;
+        longest = std::max(longest, sum);
+      }
+      nominal += longest;
+      break;
+    }
+  }
+  return nominal + kTaskTimeoutMargin;
+}
 
 ManipulationController::ManipulationController(const HandModel& model,
                                                const ManipulationConfig& config)
@@ -23,6 +62,8 @@ void ManipulationController::Reset(const SensorFrame& first) {
   if (config_.grasp.has_posture) local_.SetPosture(config_.grasp.posture);
   phase_ = kPhaseApproach;
   convergence_ = config_.convergence;
+  fault_ = kFaultNone;
+  replan_since_ = -1.0;
   phase_t_ = task_t_ = action_t_ = first.t;
   stable_since_ = settle_since_ = -1.0;
   task_index_ = 0;
@@ -285,7 +326,10 @@ void ManipulationController::StepRegrasp(const SensorFrame& frame) {
   }
   e.motion_done = object_ && object_->Done();
   const double budget = s.action_timeout + (a.kind == ActionKind::kRotate ? step_duration_ : 0);
-  e.timeout = frame.t - action_t_ > budget;
+  if (frame.t - action_t_ > budget) {
+    Fault(kFaultAction);
+    return;
+  }
   if (!regrasp_.Update(e)) return;
   if (a.kind == ActionKind::kRotate) FinishMotion();
   if (s.rotate && a.kind == ActionKind::kGrip) AdaptStepDuration(frame);
@@ -423,6 +467,33 @@ void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
   }
 }
 
+void ManipulationController::Fault(int code) {
+  fault_ = code;
+  phase_ = kPhaseEnd;
+  FinishMotion();
+  regrasp_active_ = false;
+  std::fill(replanning_.begin(), replanning_.end(), false);
+}
+
+void ManipulationController::CheckTimeouts(const SensorFrame& frame) {
+  if (phase_ != kPhaseTask && phase_ != kPhaseHold) return;
+  const TaskSpec& s = config_.tasks[task_index_];
+  const double timeout = s.timeout >= 0 ? s.timeout : DefaultTimeout(s);
+  if (frame.t - task_t_ > timeout) {
+    Fault(kFaultTask);
+    return;
+  }
+  const bool replanning =
+      std::any_of(replanning_.begin(), replanning_.end(), [](bool b) { return b; });
+  if (!replanning) {
+    replan_since_ = -1.0;
+  } else if (replan_since_ < 0) {
+    replan_since_ = frame.t;
+  } else if (frame.t - replan_since_ > config_.replan_timeout) {
+    Fault(kFaultReplan);
+  }
+}
+
 void ManipulationController::StepTask(const SensorFrame& frame) {
   CheckLostContacts(frame);
   bool waiting = false;
@@ -435,6 +506,7 @@ void ManipulationController::StepTask(const SensorFrame& frame) {
       waiting = true;
     }
   }
+  CheckTimeouts(frame);
   if (waiting || phase_ == kPhaseEnd) return;
   const TaskSpec& s = config_.tasks[task_index_];
   switch (s.kind) {
@@ -463,16 +535,26 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     case kPhaseContact:
     case kPhaseGrasp:
       StepGrasp(frame);
+      if (phase_ <= kPhaseGrasp && frame.t - phase_t_ > config_.grasp.timeout) Fault(kFaultGrasp);
       break;
-    case kPhaseReleaseRequested:
-      if (frame.t - phase_t_ >= config_.grasp.release_wait) {
+    case kPhaseReleaseRequested: {
+      // the hand-over is done once the wait is over and the grip still holds the object
+      int touching = 0;
+      for (const TactileReading& tac : frame.tactile) touching += tac.in_contact ? 1 : 0;
+      const double waited = frame.t - phase_t_;
+      if (waited >= config_.grasp.release_wait && touching >= 2) {
         // the object is the hand's: hold it where it is, fingers where they are comfortable
         reference_ = pose_;
         for (Finger f : kAllFingers)
           nominal_tip_[Index(f)] = model_->TipPosition(f, HandModel::Slice(frame.q, f));
         local_.SetPosture(frame.q);
         StartTask(frame);
+      } else if (waited > config_.grasp.release_timeout) {
+        Fault(kFaultRelease);
       }
+      break;
+    }
+    case kPhaseEnd:
       break;
     default:
       StepTask(frame);
@@ -523,6 +605,8 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     cmd.motion_translation = motion_base_translation_;
   }
   cmd.motion_id = motion_id_;
+  cmd.fault = fault_;
+  cmd.pending = phase_ != kPhaseEnd;
   cmd.target_valid = target.active;
   cmd.target = target.target;
   return cmd;
@@ -530,6 +614,7 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
 
 std::string ManipulationController::Describe() const {
   std::string s(PhaseName(phase_));
+  if (fault_ != kFaultNone) s += std::string(" (") + std::string(FaultName(fault_)) + ")";
   if (phase_ == kPhaseTask || phase_ == kPhaseHold) {
     const TaskSpec& t = config_.tasks[task_index_];
     if (!t.name.empty()) s += ": " + t.name;

@@ -11,8 +11,10 @@
 // repeated small steps) and ctask (a structural task: PTask sequences per finger + motion).
 // Auto-replan: a grip finger that loses contact unexpectedly (tactile) re-approaches its last
 // contact and grips again while the others hold; motion and FSM wait for it.
-// Decisions come from SensorFrame events (contact, force settled, goal reached, motion done);
-// timeouts only guard against waiting forever.
+// Decisions come from SensorFrame events (contact, force settled, goal reached, motion done).
+// Every phase has a timeout (grasp, release, each task, each regrasp action, each auto-replan
+// episode): one that runs out is a fault (ControlCommand::fault): the controller stops there,
+// holds, and reports Done, so a run that cannot go on ends and says why instead of waiting.
 //
 // inputs: SensorFrame. outputs: ControlCommand (q_desired, roles, primitives, desired forces,
 // phase, FSM state, desired motion, target pose). Sees the HandModel and the frame only.
@@ -40,7 +42,10 @@ struct GraspConfig {
   double overshoot = 0.015;   // approach aims this far beyond the set point [m]
   double stable_time = 0.3;   // forces within tolerance this long: stable grasp [s]
   double release_wait = 0.4;  // after requesting release, before holding [s]
-  double timeout = 4.0;       // approach + grasp give up after this; holds where it is [s]
+  double timeout = 4.0;       // approach + grasp: no stable grasp after this is a fault [s]
+  // release: from the request, the grip must still hold (two or more grip contacts) after
+  // release_wait; not so within this long is a fault [s]
+  double release_timeout = 2.0;
   bool has_posture = false;
   JointVector posture = JointVector::Zero();  // IK null-space posture during the approach
 };
@@ -50,6 +55,8 @@ struct TaskSpec {
   Kind kind = Kind::kHold;
   std::string name;
   double duration = 1.0;  // hold [s]
+  // the task running longer than this is a fault [s]; < 0: its nominal time (DefaultTimeout)
+  double timeout = -1.0;
   // manipulate
   std::vector<MotionWaypoint> motion;
   Interpolation interpolation = Interpolation::kMinimumJerk;
@@ -81,8 +88,15 @@ struct ManipulationConfig {
   // estimate, reaching one overshoot further each time [s]
   double replan_retry = 0.5;
   GaitLimits gait;  // how the finger gait is derived from a commanded rotation
+  // an auto-replan episode (some finger re-approaching, the task waiting) longer than this is
+  // a fault [s]
+  double replan_timeout = 3.0;
   std::vector<TaskSpec> tasks;
 };
+
+// the nominal time of a task plus a margin: hold and manipulate from their durations, a regrasp
+// task from its per-action budgets, a ctask from its motion and PTask durations
+double DefaultTimeout(const TaskSpec& task);
 
 class ManipulationController final : public Controller {
  public:
@@ -95,6 +109,7 @@ class ManipulationController final : public Controller {
   std::string Describe() const override;
 
   int phase() const { return phase_; }
+  int fault() const { return fault_; }
   int regrasp_state() const { return regrasp_active_ ? regrasp_.state() : kStateNone; }
   const RegraspPlanner& regrasp() const { return regrasp_; }
   const Pose& filtered_pose() const { return pose_; }
@@ -124,6 +139,10 @@ class ManipulationController final : public Controller {
   void SetManipulating(const std::array<bool, kNumFingers>& fingers);
   void FinishMotion();
   void NextTask(const SensorFrame& frame);
+  // a phase ran past its timeout: stop and hold
+  void Fault(int code);
+  // the timeouts of the current phase, task and replan episode
+  void CheckTimeouts(const SensorFrame& frame);
 
   LocalManipulationController local_;
   ManipulationConfig config_;
@@ -146,6 +165,8 @@ class ManipulationController final : public Controller {
   Pose reference_ = Pose::Identity();  // the set pose the object is held at
   Vec3 motion_base_rotation_ = Vec3::Zero(), motion_base_translation_ = Vec3::Zero();
   int motion_id_ = 0;  // counts task starts (ControlCommand::motion_id)
+  int fault_ = kFaultNone;
+  double replan_since_ = -1.0;  // the current auto-replan episode's start
   // vision
   Pose pose_ = Pose::Identity();
   bool has_pose_ = false;

@@ -9,8 +9,15 @@ constexpr std::array<std::string_view, 9> kPhaseNames = {
     "idle", "approach", "contact", "grasp", "release requested", "hold", "task", "end", "replan"};
 constexpr std::array<std::string_view, 4> kPrimitiveNames = {"none", "position", "composite",
                                                              "hybrid"};
+constexpr std::array<std::string_view, 6> kFaultNames = {
+    "none",         "grasp timeout",          "release timeout",
+    "task timeout", "regrasp action timeout", "auto-replan timeout"};
 
 }  // namespace
+
+std::string_view FaultName(int fault) {
+  return fault >= 0 && fault < static_cast<int>(kFaultNames.size()) ? kFaultNames[fault] : "?";
+}
 
 std::string_view PhaseName(int phase) {
   return phase >= 0 && phase < static_cast<int>(kPhaseNames.size()) ? kPhaseNames[phase] : "?";

@@ -31,6 +31,18 @@ inline constexpr int kStateS3 = 3;  // TFR grip, M explores
 inline constexpr int kStateS4 = 4;  // TMR grip, F explores
 inline constexpr int kStateS5 = 5;  // FMR grip, T explores
 
+// faults: a phase that ran past its timeout (ControlCommand::fault, trace column task/fault).
+// The controller stops there and holds (kPhaseEnd); the run's outcome is `stuck` (or
+// `never_released` for a grasp that never became stable).
+inline constexpr int kFaultNone = 0;
+inline constexpr int kFaultGrasp = 1;    // approach + grasp: no stable grasp in time
+inline constexpr int kFaultRelease = 2;  // release: the grip did not survive the hand-over
+inline constexpr int kFaultTask = 3;     // a task ran past its timeout
+inline constexpr int kFaultAction = 4;   // a regrasp FSM action ran past its timeout
+inline constexpr int kFaultReplan = 5;   // an auto-replan episode ran past its timeout
+// "none", "grasp timeout", ...; "?" for anything else
+std::string_view FaultName(int fault);
+
 // DMPL primitive codes (paper §III.A)
 inline constexpr int kPrimitiveNone = 0;       // hold the last joint targets
 inline constexpr int kPrimitivePosition = 1;   // finger position control (free motion)

@@ -1,6 +1,9 @@
 #include "core/trace/metrics.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include "core/task/phases.h"
 
 namespace inhand {
 namespace {
@@ -15,7 +18,29 @@ double GeodesicAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
 }
 
+std::string Format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
 }  // namespace
+
+std::string MetricText(const MetricValue& v) {
+  if (std::holds_alternative<std::nullptr_t>(v)) return "null";
+  if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const double* d = std::get_if<double>(&v)) return Format("%.6g", *d);
+  return std::get<std::string>(v);
+}
+
+double MetricNumber(const MetricList& m, const std::string& key) {
+  for (const auto& [k, v] : m) {
+    if (k != key) continue;
+    if (const bool* b = std::get_if<bool>(&v)) return *b ? 1.0 : 0.0;
+    if (const double* d = std::get_if<double>(&v)) return *d;
+  }
+  return NAN;
+}
 
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& columns, MetricsOptions o)
     : options_(o), columns_(columns) {
@@ -30,6 +55,9 @@ MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& columns, 
   state_ = Col("task/state");
   cum_ = Col("obj/true/cum_rot/x");
   other_ = Col("contact/other");
+  phase_ = Col("task/phase");
+  fault_ = Col("task/fault");
+  pending_ = Col("task/pending");
   for (Finger f : kAllFingers) {
     const std::string p = std::string("finger/") + Letter(f) + "/";
     force_true_[Index(f)] = Col(p + "force_true");
@@ -43,6 +71,14 @@ int MetricsAccumulator::Col(const std::string& name) const {
   for (size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i] == name) return static_cast<int>(i);
   return -1;
+}
+
+double MetricsAccumulator::Time(double t) const {
+  // k dt, written as k / (1 / dt) where that is a whole number, so 7.692 prints as 7.692
+  const double dt = options_.timestep;
+  if (dt <= 0) return t;
+  const double k = std::round(t / dt), per_second = std::round(1.0 / dt);
+  return std::abs(per_second * dt - 1.0) < 1e-9 ? k / per_second : k * dt;
 }
 
 void MetricsAccumulator::Add(const std::vector<double>& r) {
@@ -66,19 +102,41 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
     if (force_true_[Index(f)] >= 0 && r[force_true_[Index(f)]] > 1e-3) ++touching;
   if (released_ && !dropped_) {
     max_disp_ = std::max(max_disp_, (pos - release_pos_).norm());
+    const double fall = release_pos_.z() - pos.z();
+    max_fall_ = std::max(max_fall_, fall);
     few_contacts_since_ = touching >= 2 ? -1 : (few_contacts_since_ < 0 ? t : few_contacts_since_);
-    if ((pos - release_pos_).norm() > options_.drop_distance ||
-        (few_contacts_since_ >= 0 && t - few_contacts_since_ >= options_.drop_time)) {
+    if (fall > options_.drop_height) {
       dropped_ = true;
       drop_at_ = t;
+      drop_reason_ = "the object centre fell " + Format("%.1f", 100 * fall) +
+                     " cm below its height at the release";
+    } else if (few_contacts_since_ >= 0 && t - few_contacts_since_ >= options_.drop_time) {
+      dropped_ = true;
+      drop_at_ = t;
+      drop_reason_ = "fewer than two fingertip pads touched the object for " +
+                     Format("%.2g", options_.drop_time) + " s";
     }
   }
+  // how the controller's work stands
+  const int phase = phase_ >= 0 ? static_cast<int>(std::lround(r[phase_])) : 0;
+  if (phase != kPhaseEnd) working_phase_ = phase;
+  last_phase_ = phase;
+  if (fault_ >= 0 && fault_code_ == 0 && r[fault_] > 0.5) {
+    fault_code_ = static_cast<int>(std::lround(r[fault_]));
+    fault_at_ = t;
+    fault_phase_ = working_phase_;
+  }
+  pending_last_ = pending_ >= 0 && r[pending_] > 0.5;
   if (other_ >= 0) max_other_contacts_ = std::max(max_other_contacts_, static_cast<int>(r[other_]));
 
   // tracking of the desired object motion, from the true pose
   const bool active = active_ >= 0 && r[active_] > 0.5;
   const double motion_id = motion_id_ >= 0 ? r[motion_id_] : 0.0;
-  if (active && (!was_active_ || motion_id != last_motion_id_)) motion_start_pos_ = pos;
+  const Vec3 cum = cum_ >= 0 ? Vec3(r[cum_], r[cum_ + 1], r[cum_ + 2]) : Vec3::Zero();
+  if (active && (!was_active_ || motion_id != last_motion_id_)) {
+    motion_start_pos_ = pos;
+    motion_start_cum_ = cum;
+  }
   last_motion_id_ = motion_id;
   if (active && rel_ >= 0 && des_rot_ >= 0 && !dropped_) {
     const Vec3 des(r[des_rot_], r[des_rot_ + 1], r[des_rot_ + 2]);
@@ -87,8 +145,25 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
     rot_sq_ += e * e;
     rot_max_ = std::max(rot_max_, e);
     rot_final_ = e;
-    peak_des_rot_ = std::max(peak_des_rot_, des.norm());
-    peak_true_rot_ = std::max(peak_true_rot_, act.norm());
+    // the commanded axis: of the largest desired rotation; each row's own for its projection
+    if (des.norm() > 1e-9) row_axis_ = des.normalized();
+    if (des.norm() > peak_des_rot_) {
+      peak_des_rot_ = des.norm();
+      axis_ = row_axis_;
+    }
+    des_last_ = des;
+    if (period_start_ < 0) {
+      period_start_ = t;
+      period_start_cum_ = motion_start_cum_;
+    }
+    period_end_ = t;
+    period_end_cum_ = cum;
+    if (!row_axis_.isZero()) {
+      const Vec3 turned = cum - motion_start_cum_;
+      const double about = row_axis_.dot(turned);
+      peak_about_ = std::abs(about) > std::abs(peak_about_) ? about : peak_about_;
+      max_off_axis_ = std::max(max_off_axis_, (turned - about * row_axis_).norm());
+    }
     const Vec3 dtr =
         des_trans_ >= 0 ? Vec3(r[des_trans_], r[des_trans_ + 1], r[des_trans_ + 2]) : Vec3::Zero();
     const double pe = (pos - (motion_start_pos_ + dtr)).norm();
@@ -142,27 +217,58 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
       }
     }
   }
-  if (cum_ >= 0 && !dropped_) {  // a dropped object rolling on the floor is no manipulation
-    cum_final_ = Vec3(r[cum_], r[cum_ + 1], r[cum_ + 2]);
-    cum_max_abs_ = cum_max_abs_.cwiseMax(cum_final_.cwiseAbs());
-  }
+  if (cum_ >= 0 && !dropped_) cum_final_ = cum;  // a dropped object rolling is no manipulation
 }
 
-std::vector<std::pair<std::string, double>> MetricsAccumulator::Numbers() const {
-  std::vector<std::pair<std::string, double>> m;
-  m.emplace_back("duration_s", t_last_ - t_first_);
-  m.emplace_back("released", released_ ? 1 : 0);
-  m.emplace_back("release_time_s", release_time_);
-  m.emplace_back("dropped", dropped_ ? 1 : 0);
-  m.emplace_back("drop_time_s", drop_at_);
+Outcome MetricsAccumulator::outcome() const {
+  Outcome o;
+  const auto phase_name = [](int p) { return "'" + std::string(PhaseName(p)) + "'"; };
+  if (dropped_ && (fault_code_ == 0 || drop_at_ <= fault_at_)) {
+    o.status = "dropped";
+    o.time = Time(drop_at_);
+    o.reason = drop_reason_;
+  } else if (fault_code_ != 0) {
+    o.status = released_ ? "stuck" : "never_released";
+    o.time = Time(fault_at_);
+    o.reason = std::string(FaultName(fault_code_)) + " in phase " + phase_name(fault_phase_);
+  } else if (!released_) {
+    o.status = "never_released";
+    o.time = Time(t_last_);
+    o.reason = "the human still held the object when the run ended (phase " +
+               phase_name(last_phase_) + ")";
+  } else if (pending_last_) {
+    o.status = "stuck";
+    o.time = Time(t_last_);
+    o.reason = "the run ended with tasks unfinished (phase " + phase_name(last_phase_) + ")";
+  }
+  return o;
+}
+
+MetricList MetricsAccumulator::Values() const {
+  MetricList m;
+  const auto time_or_null = [this](double t) -> MetricValue {
+    if (t < 0) return nullptr;
+    return Time(t);
+  };
+  const Outcome o = outcome();
+  m.emplace_back("outcome.status", o.status);
+  m.emplace_back("outcome.time_s", time_or_null(o.time));
+  m.emplace_back("outcome.reason", o.reason.empty() ? MetricValue(nullptr) : o.reason);
+  m.emplace_back("duration_s", Time(t_last_ - t_first_));
+  m.emplace_back("released", released_);
+  m.emplace_back("release_time_s", time_or_null(release_time_));
+  m.emplace_back("dropped", dropped_);
+  m.emplace_back("drop_time_s", time_or_null(drop_at_));
   m.emplace_back("max_displacement_after_release_m", max_disp_);
-  m.emplace_back("max_non_pad_contacts", max_other_contacts_);
+  m.emplace_back("max_fall_below_release_m", max_fall_);
+  m.emplace_back("max_non_pad_contacts", static_cast<double>(max_other_contacts_));
   if (active_rows_) {
     m.emplace_back("orientation.rms_error_rad", std::sqrt(rot_sq_ / active_rows_));
     m.emplace_back("orientation.max_error_rad", rot_max_);
     m.emplace_back("orientation.final_error_rad", rot_final_);
     m.emplace_back("orientation.peak_desired_rad", peak_des_rot_);
-    m.emplace_back("orientation.peak_actual_rad", peak_true_rot_);
+    m.emplace_back("orientation.peak_actual_rad",
+                   axis_.isZero() ? MetricValue(nullptr) : MetricValue(peak_about_));
     m.emplace_back("position.rms_drift_m", std::sqrt(pos_sq_ / active_rows_));
     m.emplace_back("position.max_drift_m", pos_max_);
     m.emplace_back("position.final_drift_m", pos_final_);
@@ -180,17 +286,31 @@ std::vector<std::pair<std::string, double>> MetricsAccumulator::Numbers() const 
     m.emplace_back(p + "contact_travel_on_object_m", travel_[i]);
   }
   if (cum_ >= 0) {
+    // about the commanded axis over the manipulation period; null where nothing was commanded
+    const bool axis = !axis_.isZero();
+    const auto or_null = [axis](double v) { return axis ? MetricValue(v) : MetricValue(nullptr); };
+    const Vec3 turned = period_end_cum_ - period_start_cum_;
+    const double about = axis_.dot(turned);
+    const double period = period_start_ >= 0 ? period_end_ - period_start_ : 0.0;
+    m.emplace_back("rotation.commanded_axis.x", or_null(axis_.x()));
+    m.emplace_back("rotation.commanded_axis.y", or_null(axis_.y()));
+    m.emplace_back("rotation.commanded_axis.z", or_null(axis_.z()));
+    m.emplace_back("rotation.about_axis_rad", or_null(about));
+    m.emplace_back("rotation.desired_about_axis_rad", or_null(axis_.dot(des_last_)));
+    m.emplace_back("rotation.peak_about_axis_rad", or_null(peak_about_));
+    m.emplace_back("rotation.off_axis_final_rad", or_null((turned - about * axis_).norm()));
+    m.emplace_back("rotation.off_axis_max_rad", or_null(max_off_axis_));
+    m.emplace_back("rotation.manipulation_period_s",
+                   period_start_ >= 0 ? MetricValue(Time(period)) : MetricValue(nullptr));
+    m.emplace_back("rotation.rate_about_axis_rad_per_s",
+                   axis && period > 0 ? MetricValue(about / period) : MetricValue(nullptr));
     m.emplace_back("rotation.cumulative_x_rad", cum_final_.x());
     m.emplace_back("rotation.cumulative_y_rad", cum_final_.y());
     m.emplace_back("rotation.cumulative_z_rad", cum_final_.z());
   }
   if (!states_.empty()) {
-    m.emplace_back("regrasp.cycles_completed", cycles_);
-    const double span = regrasp_end_ - regrasp_start_;
-    if (span > 0 && cum_ >= 0) {
-      m.emplace_back("regrasp.rate_x_rad_per_s", cum_final_.x() / span);
-      m.emplace_back("regrasp.duration_s", span);
-    }
+    m.emplace_back("regrasp.cycles_completed", static_cast<double>(cycles_));
+    m.emplace_back("regrasp.duration_s", Time(regrasp_end_ - regrasp_start_));
   }
   return m;
 }

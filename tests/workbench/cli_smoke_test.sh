@@ -22,15 +22,15 @@ if command -v mujoco-compile >/dev/null; then
   mujoco-compile scene.xml scene.mjb >/dev/null 2>&1 || fail "mujoco-compile rejects the exported scene"
 fi
 
-"$bin" run "$scn" --out run1 --quiet --set duration=1.0 --set outputs.figures=false || fail "run"
+"$bin" run "$scn" --out run1 --quiet --set duration=2.0 --set outputs.figures=false || fail "run"
 [ -f run1/trace.csv ] && [ -f run1/metrics.json ] && [ -f run1/manifest.json ] || fail "run outputs"
 grep -q '"status": "complete"' run1/manifest.json || fail "manifest status"
-grep -q "duration: 1" run1/scenario.resolved.yaml || fail "resolved scenario lacks the override"
+grep -q "duration: 2" run1/scenario.resolved.yaml || fail "resolved scenario lacks the override"
 
 "$bin" diff run1 run1/trace.csv >diff.txt || fail "diff of a trace with itself: $(cat diff.txt)"
 grep -q "traces match" diff.txt || fail "diff wording"
 grep -q '"mujoco_version": "2.2.2"' run1/manifest.json || fail "manifest mujoco_version"
-grep -q '"overrides": \[' run1/manifest.json && grep -q '"duration=1.0"' run1/manifest.json \
+grep -q '"overrides": \[' run1/manifest.json && grep -q '"duration=2.0"' run1/manifest.json \
   || fail "manifest lacks the --set overrides"
 grep -q '"command_line": ".*inhand run .*--out run1' run1/manifest.json || fail "manifest command line"
 grep -Eq '"started_utc": "[0-9-]+T[0-9:]+Z"' run1/manifest.json || fail "manifest UTC start time"
@@ -40,11 +40,11 @@ grep -Eq '"compiler": "(GCC|Clang) [0-9]' run1/manifest.json || fail "manifest c
 "$bin" run "$scn" --out run1 --quiet --set duration=0.5 2>err.txt; rc=$?
 [ $rc -eq 2 ] || fail "a run into a finished run's folder must exit 2, got $rc"
 grep -q "run1: holds a previous run (complete); pass --force" err.txt || fail "refusal: $(cat err.txt)"
-grep -q "duration: 1" run1/scenario.resolved.yaml || fail "the refused run touched the folder"
-"$bin" run "$scn" --out run1 --quiet --set duration=0.5 --set outputs.figures=false --force \
+grep -q "duration: 2" run1/scenario.resolved.yaml || fail "the refused run touched the folder"
+"$bin" run "$scn" --out run1 --quiet --set duration=1.8 --set outputs.figures=false --force \
   || fail "--force"
-grep -q "duration: 0.5" run1/scenario.resolved.yaml || fail "--force did not replace the run"
-"$bin" run "$scn" --out run1 --quiet --set duration=1.0 --set outputs.figures=false --force \
+grep -q "duration: 1.8" run1/scenario.resolved.yaml || fail "--force did not replace the run"
+"$bin" run "$scn" --out run1 --quiet --set duration=2.0 --set outputs.figures=false --force \
   || fail "--force back"
 
 # the README's example: a full-rate run against the 25x-decimated golden, aligned by time
@@ -55,7 +55,7 @@ grep -q "duration: 0.5" run1/scenario.resolved.yaml || fail "--force did not rep
 grep -q "traces match: .* at 141 golden times" diff.txt || fail "diff wording: $(cat diff.txt)"
 "$bin" diff --help >help.txt
 grep -q "default-tol FLOAT=1e-09 .*no --tol entry names" help.txt || fail "diff --help must state the default tolerance"
-"$bin" run "$scn" --out run2 --quiet --set duration=1.0 --set outputs.figures=false \
+"$bin" run "$scn" --out run2 --quiet --set duration=2.0 --set outputs.figures=false \
   --set object.mass=0.06 || fail "run 2"
 "$bin" diff run2 run1/trace.csv >diff.txt; rc=$?
 [ $rc -eq 1 ] || fail "diff of different traces must exit 1, got $rc"
@@ -65,14 +65,14 @@ grep -q "first divergence at t=" diff.txt || fail "diff must name the first dive
 [ $rc -eq 2 ] || fail "bad override must exit 2, got $rc"
 grep -q "object.mass: must be" err.txt || fail "override message: $(cat err.txt)"
 # video, figures, then the same run re-rendered from its trace and re-plotted
-"$bin" run "$scn" --out vid --quiet --set duration=1.0 --set outputs.video=true \
+"$bin" run "$scn" --out vid --quiet --set duration=2.0 --set outputs.video=true \
   --set outputs.width=160 --set outputs.height=120 --set outputs.fps=20 || fail "run with video"
 [ -f vid/video.mp4 ] && [ ! -e vid/video.partial.mp4 ] || fail "video.mp4 missing or partial left"
 ls vid/figures/*.svg >/dev/null 2>&1 || fail "a run writes figures"
 if command -v ffprobe >/dev/null; then
   info=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries \
     stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 vid/video.mp4)
-  [ "$info" = "h264,160,120,yuv420p,21" ] || fail "ffprobe says '$info', want h264,160,120,yuv420p,21"
+  [ "$info" = "h264,160,120,yuv420p,41" ] || fail "ffprobe says '$info', want h264,160,120,yuv420p,41"
 fi
 "$bin" render vid --camera side --width 96 --height 64 >render.txt 2>&1 || fail "render: $(cat render.txt)"
 [ -f vid/video.side.mp4 ] || fail "render wrote no video.side.mp4"
@@ -86,9 +86,9 @@ ls vid/figures/*.png >/dev/null 2>&1 || fail "plot wrote no figures"
 # --version, --log-level
 "$bin" --version >ver.txt || fail "--version"
 grep -q "^inhand [0-9.]* (git " ver.txt && grep -q "MuJoCo 2.2.2" ver.txt || fail "--version: $(cat ver.txt)"
-"$bin" --log-level debug run "$scn" --out dbg --quiet --set duration=0.1 2>dbg.txt || fail "debug run"
+"$bin" --log-level debug run "$scn" --out dbg --quiet --set duration=2.0 2>dbg.txt || fail "debug run"
 grep -q "^inhand: debug: dbg: locked (pid " dbg.txt || fail "--log-level debug shows no debug lines: $(cat dbg.txt)"
-"$bin" run "$scn" --out dbg2 --quiet --set duration=0.1 2>dbg.txt || fail "info run"
+"$bin" run "$scn" --out dbg2 --quiet --set duration=2.0 2>dbg.txt || fail "info run"
 [ ! -s dbg.txt ] || fail "the default level shows debug lines: $(cat dbg.txt)"
 "$bin" --log-level loud validate "$scn" 2>err.txt; rc=$?
 [ $rc -eq 2 ] && grep -q "log-level" err.txt || fail "an unknown log level must exit 2 ($rc): $(cat err.txt)"
@@ -104,10 +104,25 @@ grep -q "set -euo\|here=" help.txt && fail "./inhand --help prints shell code: $
 grep -q "./inhand test" help.txt && grep -q "Subcommands:" help.txt || fail "./inhand --help: $(cat help.txt)"
 mkdir -p elsewhere/sub && cp "$scn" elsewhere/
 (cd elsewhere/sub && INHAND_BIN="$bin" "$src/inhand" run "$scn" --out rel --quiet \
-  --set duration=0.1 --set outputs.figures=false) || fail "wrapper run from another folder"
+  --set duration=2.0 --set outputs.figures=false) || fail "wrapper run from another folder"
 [ -f elsewhere/sub/rel/manifest.json ] || fail "--out rel did not land in the caller's folder"
 (cd "$src/scenarios" && INHAND_BIN="$bin" ../inhand validate paper/hold_sphere.yaml >/dev/null) \
   || fail "a scenario path relative to the caller's folder"
+
+# runs that end badly exit 1 and say how they ended in metrics.json and the manifest:
+# a grasp that cannot become stable in its timeout (never released) and a task past its own
+fig8="$src/scenarios/paper/fig8_sphere_rotate_x.yaml"
+"$bin" run "$fig8" --out never --quiet --set outputs.figures=false \
+  --set controller.grasp.timeout=0.3 2>err.txt; rc=$?
+[ $rc -eq 1 ] || fail "a never-released run must exit 1, got $rc"
+grep -q '"status": "never_released"' never/metrics.json || fail "metrics: $(cat never/metrics.json)"
+grep -q '"status": "never_released"' never/manifest.json || fail "manifest lacks the outcome"
+grep -q "outcome never_released" err.txt || fail "stderr: $(cat err.txt)"
+"$bin" run "$fig8" --out stuck --quiet --set outputs.figures=false \
+  --set 'controller.tasks[1].timeout=1.0' 2>err.txt; rc=$?
+[ $rc -eq 1 ] || fail "a stuck run must exit 1, got $rc"
+grep -q '"status": "stuck"' stuck/metrics.json || fail "metrics: $(cat stuck/metrics.json)"
+grep -q '"reason": "task timeout in phase' stuck/manifest.json || fail "manifest: $(cat stuck/manifest.json)"
 
 [ ! -e MUJOCO_LOG.TXT ] || fail "MuJoCo wrote MUJOCO_LOG.TXT"
 echo "cli smoke: ok"

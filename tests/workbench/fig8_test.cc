@@ -24,6 +24,7 @@ app::RunResult RunScenario(const std::string& name,
 TEST(Fig8, SphereRotatesAboutXAndBackWithinTheTargets) {
   const auto r = RunScenario("fig8_sphere_rotate_x");
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "released"), 1.0);
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_LE(testing::Metric(r, "orientation.rms_error_rad"), 0.02);
@@ -40,6 +41,7 @@ class Fig8Noisy : public ::testing::TestWithParam<std::string> {};
 TEST_P(Fig8Noisy, RotatesWithinTheNoisyTargets) {
   const auto r = RunScenario(GetParam());
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "released"), 1.0);
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_LE(testing::Metric(r, "orientation.rms_error_rad"), 0.05);
@@ -60,6 +62,7 @@ class LocalManipulation : public ::testing::TestWithParam<std::string> {};
 TEST_P(LocalManipulation, MeetsTheNoiseFreeTargets) {
   const auto r = testing::RunPaper(GetParam(), testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "released"), 1.0);
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_LE(testing::Metric(r, "orientation.rms_error_rad"), 0.02);

@@ -49,6 +49,7 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForce) {
   const std::string dir = testing::FreshDir("run");
   const auto r = testing::RunPaper("fig9_ring_exploration", dir);
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_LE(testing::Metric(r, "fingers.R.explore_force_rms_error_N"), 0.03);
   // from the true contact force, once the ring finger has been exploring for 1 s
@@ -73,6 +74,7 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForce) {
 TEST(GaitAcceptance, Fig10OnePeriodOfRoleSwitching) {
   const auto r = testing::RunPaper("fig10_finger_gait", testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
   EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), 1.0);
@@ -95,10 +97,11 @@ TEST_P(LargeScale, TurnsTheObjectFarBeyondTheWorkspace) {
   const LargeScaleCase& c = GetParam();
   const auto r = testing::RunPaper(c.scenario, testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_GE(testing::Metric(r, "rotation.cumulative_x_rad"), c.min_rotation);
   EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), c.cycles);
-  EXPECT_GT(testing::Metric(r, "regrasp.rate_x_rad_per_s"), 0.05);
+  EXPECT_GT(testing::Metric(r, "rotation.rate_about_axis_rad_per_s"), 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, LargeScale,
@@ -115,6 +118,7 @@ TEST(GaitAcceptance, StatechartFromTheHandoverToTheEnd) {
   const std::string dir = testing::FreshDir("run");
   const auto r = testing::RunPaper("statechart_sphere", dir);
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(testing::Metric(r, "released"), 1.0);
   std::string cycle = " S2 S1 S3 S1 S4 S1 S5 S1";
@@ -150,6 +154,7 @@ TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
   const std::string dir = testing::FreshDir("run");
   const auto r = testing::RunPaper("contingency_knock_finger", dir);
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
   const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
@@ -191,6 +196,7 @@ TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
 TEST(GaitAcceptance, ReapproachRetriesUntilItFindsTheObjectAgain) {
   const auto r = testing::RunPaper("contingency_push_far", testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
   EXPECT_GT(testing::Metric(r, "max_displacement_after_release_m"), 0.02);  // it was pushed far

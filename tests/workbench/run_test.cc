@@ -46,6 +46,7 @@ TEST_P(HoldTest, HandTakesTheObjectAndHoldsItAfterRelease) {
   const auto s = testing::LoadWith(testing::Source("scenarios/paper/" + GetParam() + ".yaml"));
   const auto r = testing::RunQuiet(s, testing::FreshDir("run"));
   ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "released"), 1.0) << "the controller never reported a stable grasp";
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_LT(testing::Metric(r, "max_displacement_after_release_m"), 0.01);
@@ -85,7 +86,7 @@ TEST(Metrics, FromTheTraceFileEqualTheOnesComputedDuringTheRun) {
     for (size_t c = 0; c < t.cols(); ++c) row[c] = t.Column(c)[i];
     m.Add(row);
   }
-  EXPECT_EQ(m.Numbers(), r.metrics);
+  EXPECT_EQ(m.Values(), r.metrics);
 }
 
 // The golden trace is tests/workbench/golden/hold_sphere.csv; tolerances and how to
@@ -294,6 +295,49 @@ TEST(Scene, KeyframeInitialHoldsTheRunsInitialPosture) {
       EXPECT_EQ(m->key_ctrl[act], s.hand.q_initial[k]) << k;
     }
   EXPECT_NE(s.hand.q_initial, JointVector::Zero()) << "a posture that is not the straight hand";
+}
+
+// How a run ended, from ground truth and the controller's timeouts: each bad ending is an
+// outcome with its time and reason in metrics.json and the manifest (the CLI exits 1 on them,
+// tests/workbench/cli_smoke_test.sh).
+TEST(Outcome, AGraspThatCannotBecomeStableInItsTimeoutIsNeverReleased) {
+  const std::string dir = testing::FreshDir("never");
+  const auto r = testing::RunPaper("fig8_sphere_rotate_x", dir, {"controller.grasp.timeout=0.3"});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "never_released");
+  EXPECT_THAT(r.outcome.reason, HasSubstr("grasp timeout"));
+  EXPECT_NEAR(r.outcome.time, 0.3, 0.01);
+  EXPECT_LT(r.simulated_seconds, 0.5) << "a fault ends the run";
+  EXPECT_THAT(testing::ReadFile(dir + "/metrics.json"),
+              HasSubstr("\"status\": \"never_released\""));
+}
+
+TEST(Outcome, ATaskPastItsTimeoutIsStuck) {
+  const std::string dir = testing::FreshDir("stuck");
+  const auto r = testing::RunPaper("fig8_sphere_rotate_x", dir, {"controller.tasks[1].timeout=1"});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "stuck");
+  EXPECT_EQ(r.outcome.reason, "task timeout in phase 'task'");
+  const std::string manifest = testing::ReadFile(dir + "/manifest.json");
+  EXPECT_THAT(manifest, HasSubstr("\"status\": \"stuck\""));
+  EXPECT_THAT(manifest, HasSubstr("task timeout"));
+}
+
+TEST(Outcome, ARunThatEndsBeforeItsTasksIsStuck) {
+  const auto r =
+      testing::RunPaper("fig8_sphere_rotate_x", testing::FreshDir("short"), {"duration=3"});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "stuck");
+  EXPECT_THAT(r.outcome.reason, HasSubstr("unfinished"));
+}
+
+TEST(Outcome, AnObjectTooHeavyForTheFingersIsDropped) {
+  const auto r =
+      testing::RunPaper("fig8_sphere_rotate_x", testing::FreshDir("heavy"), {"object.mass=2.0"});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.outcome.status, "dropped");
+  EXPECT_EQ(testing::Metric(r, "dropped"), 1.0);
+  EXPECT_EQ(r.outcome.time, testing::Metric(r, "drop_time_s"));
 }
 
 }  // namespace

@@ -57,11 +57,11 @@ inline std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
+// a number or flag (true 1, false 0) of the run's metrics; NaN (and a failure) otherwise
 inline double Metric(const app::RunResult& r, const std::string& key) {
-  for (const auto& [k, v] : r.metrics)
-    if (k == key) return v;
-  ADD_FAILURE() << "no metric " << key;
-  return NAN;
+  const double v = MetricNumber(r.metrics, key);
+  if (std::isnan(v)) ADD_FAILURE() << "no number metric " << key;
+  return v;
 }
 
 // a scenario of scenarios/paper/, run into `dir`
