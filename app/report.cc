@@ -356,6 +356,8 @@ CaseResult ReadCaseResult(const std::string& case_dir) {
   }
   if (r.status != "complete")
     r.outcome = r.status;
+  else if (r.strings.count("outcome.status"))  // metrics.json's outcome: {status, time_s, reason}
+    r.outcome = r.strings["outcome.status"];
   else if (r.strings.count("outcome"))
     r.outcome = r.strings["outcome"];
   else

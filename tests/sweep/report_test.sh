@@ -14,9 +14,10 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-# a sweep with one dropped case (a 200 g sphere) and per-case figures to link
+# a sweep with one dropped case (a 1 kg sphere, beyond what the fingers can hold) and per-case
+# figures to link; long enough for the task to finish (a shorter run is honestly `stuck`)
 "$bin" sweep "$src/scenarios/paper/fig8_sphere_rotate_x.yaml" \
-  --grid object.mass=0.05,0.2 --set duration=4 --set outputs.video=false -j 2 -q --out "$tmp/s"
+  --grid object.mass=0.05,1.0 --set duration=8 --set outputs.video=false -j 2 -q --out "$tmp/s"
 [ -f "$tmp/s/report.html" ] || fail "no report"
 # only the report, copied away from the runs: the page must not need them to render
 mkdir "$tmp/alone" && cp "$tmp/s/report.html" "$tmp/alone/"
@@ -35,7 +36,7 @@ fi
 grep -q 'data-images="images=1 broken=0"' "$tmp/dom.html" ||
   fail "plots did not decode: $(grep -o 'data-images="[^"]*"' "$tmp/dom.html")"
 grep -q '<table id="cases">' "$tmp/dom.html" || fail "no case table"
-grep -q '<tr class="dropped">' "$tmp/dom.html" || fail "the 200 g case is not marked dropped"
+grep -q '<tr class="dropped">' "$tmp/dom.html" || fail "the 1 kg case is not marked dropped"
 grep -q '<tr class="ok">' "$tmp/dom.html" || fail "the 50 g case is not marked ok"
 grep -q 'href="cases/mass-0.05/figures/fig8a_rotation.png"' "$tmp/dom.html" ||
   fail "per-case figures not linked"
