@@ -158,8 +158,10 @@ TaskSpec ReadTask(const Reader& r) {
     s.ctask = ReadCTask(r);
     s.name = s.ctask.name.empty() ? "ctask" : s.ctask.name;
   }
-  // default: the task's nominal time plus a margin (the value used is in the resolved file)
-  s.timeout = r.Double("timeout", DefaultTimeout(s), Range::OpenClosed(0, 1e5));
+  // default: the task's nominal time plus a margin (in the resolved file; a rotate task's
+  // is known once its gait is planned)
+  if (!(s.kind == TaskSpec::Kind::kRegrasp && s.rotate) || r.Has("timeout"))
+    s.timeout = r.Double("timeout", DefaultTimeout(s), Range::OpenClosed(0, 1e5));
   r.Finish();
   return s;
 }

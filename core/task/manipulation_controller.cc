@@ -17,7 +17,8 @@ constexpr double kTaskTimeoutMargin = 10.0;
 
 }  // namespace
 
-double DefaultTimeout(const TaskSpec& task) {
+double DefaultTimeout(const TaskSpec& task, int periods_known, double step_duration) {
+  if (step_duration < 0) step_duration = task.step_duration;
   double nominal = 0.0;
   switch (task.kind) {
     case TaskSpec::Kind::kHold:
@@ -28,14 +29,10 @@ double DefaultTimeout(const TaskSpec& task) {
       nominal += task.settle;
       break;
     case TaskSpec::Kind::kRegrasp: {
-      if (task.rotate && task.command.rate > 0) {
-        // the command's own time (its rate is the mean over the whole gait), half again
-        nominal = 1.5 * std::abs(task.command.angle) / task.command.rate + task.final_hold;
-        break;
-      }
       // every action at its own timeout: the FSM plan has at most 4 actions per explorer
-      const int actions = task.regrasp.cycles * kNumFingers * 4;
-      nominal = actions * (task.action_timeout + task.step_duration) + task.final_hold;
+      // period; a rotate task's periods are known once its gait is planned (at its start)
+      const int periods = periods_known >= 0 ? periods_known : task.regrasp.cycles * kNumFingers;
+      nominal = periods * 4 * (task.action_timeout + step_duration) + task.final_hold;
       break;
     }
     case TaskSpec::Kind::kCTask: {
@@ -200,6 +197,7 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
     return;
   }
   const TaskSpec& s = config_.tasks[task_index_];
+  task_timeout_ = s.timeout >= 0 ? s.timeout : DefaultTimeout(s);
   motion_base_rotation_ = motion_base_translation_ = Vec3::Zero();
   ++motion_id_;
   phase_ = s.kind == TaskSpec::Kind::kHold ? kPhaseHold : kPhaseTask;
@@ -221,6 +219,7 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
       rc.order = gait_.order;
       if (s.rotate) rc.periods = gait_.steps;
       step_duration_ = s.rotate ? gait_.step_duration : s.step_duration;
+      if (s.timeout < 0) task_timeout_ = DefaultTimeout(s, rc.periods, step_duration_);
       // the comfortable contacts: where the fingers hold now, turned from the grasp's own
       // offset to this gait's, about the object's estimated centre
       Vec3 centre = Vec3::Zero();
@@ -326,10 +325,7 @@ void ManipulationController::StepRegrasp(const SensorFrame& frame) {
   }
   e.motion_done = object_ && object_->Done();
   const double budget = s.action_timeout + (a.kind == ActionKind::kRotate ? step_duration_ : 0);
-  if (frame.t - action_t_ > budget) {
-    Fault(kFaultAction);
-    return;
-  }
+  e.timeout = frame.t - action_t_ > budget;
   if (!regrasp_.Update(e)) return;
   if (a.kind == ActionKind::kRotate) FinishMotion();
   if (s.rotate && a.kind == ActionKind::kGrip) AdaptStepDuration(frame);
@@ -477,9 +473,7 @@ void ManipulationController::Fault(int code) {
 
 void ManipulationController::CheckTimeouts(const SensorFrame& frame) {
   if (phase_ != kPhaseTask && phase_ != kPhaseHold) return;
-  const TaskSpec& s = config_.tasks[task_index_];
-  const double timeout = s.timeout >= 0 ? s.timeout : DefaultTimeout(s);
-  if (frame.t - task_t_ > timeout) {
+  if (frame.t - task_t_ > task_timeout_) {
     Fault(kFaultTask);
     return;
   }

@@ -12,9 +12,11 @@
 // Auto-replan: a grip finger that loses contact unexpectedly (tactile) re-approaches its last
 // contact and grips again while the others hold; motion and FSM wait for it.
 // Decisions come from SensorFrame events (contact, force settled, goal reached, motion done).
-// Every phase has a timeout (grasp, release, each task, each regrasp action, each auto-replan
-// episode): one that runs out is a fault (ControlCommand::fault): the controller stops there,
-// holds, and reports Done, so a run that cannot go on ends and says why instead of waiting.
+// Every phase has a timeout: grasp, release, each task and each auto-replan episode; one that
+// runs out is a fault (ControlCommand::fault): the controller stops there, holds, and reports
+// Done, so a run that cannot go on ends and says why instead of waiting. A regrasp action's
+// timeout is the FSM's guard (paper Fig. 4): the action ends and the gait goes on (an explorer
+// that never settled is no reason to stop; the task's timeout bounds the whole gait).
 //
 // inputs: SensorFrame. outputs: ControlCommand (q_desired, roles, primitives, desired forces,
 // phase, FSM state, desired motion, target pose). Sees the HandModel and the frame only.
@@ -55,7 +57,8 @@ struct TaskSpec {
   Kind kind = Kind::kHold;
   std::string name;
   double duration = 1.0;  // hold [s]
-  // the task running longer than this is a fault [s]; < 0: its nominal time (DefaultTimeout)
+  // the task running longer than this is a fault [s]; < 0: its nominal time (DefaultTimeout,
+  // for a rotate task once its gait is planned)
   double timeout = -1.0;
   // manipulate
   std::vector<MotionWaypoint> motion;
@@ -95,8 +98,9 @@ struct ManipulationConfig {
 };
 
 // the nominal time of a task plus a margin: hold and manipulate from their durations, a regrasp
-// task from its per-action budgets, a ctask from its motion and PTask durations
-double DefaultTimeout(const TaskSpec& task);
+// task from its per-action budgets (over `periods` explorer periods where the gait is planned,
+// else 4 per cycle; at `step_duration`, else the task's), a ctask from its motion and PTasks
+double DefaultTimeout(const TaskSpec& task, int periods = -1, double step_duration = -1.0);
 
 class ManipulationController final : public Controller {
  public:
@@ -166,6 +170,7 @@ class ManipulationController final : public Controller {
   Vec3 motion_base_rotation_ = Vec3::Zero(), motion_base_translation_ = Vec3::Zero();
   int motion_id_ = 0;  // counts task starts (ControlCommand::motion_id)
   int fault_ = kFaultNone;
+  double task_timeout_ = 0.0;   // the current task's
   double replan_since_ = -1.0;  // the current auto-replan episode's start
   // vision
   Pose pose_ = Pose::Identity();

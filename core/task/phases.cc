@@ -9,9 +9,8 @@ constexpr std::array<std::string_view, 9> kPhaseNames = {
     "idle", "approach", "contact", "grasp", "release requested", "hold", "task", "end", "replan"};
 constexpr std::array<std::string_view, 4> kPrimitiveNames = {"none", "position", "composite",
                                                              "hybrid"};
-constexpr std::array<std::string_view, 6> kFaultNames = {
-    "none",         "grasp timeout",          "release timeout",
-    "task timeout", "regrasp action timeout", "auto-replan timeout"};
+constexpr std::array<std::string_view, 5> kFaultNames = {"none", "grasp timeout", "release timeout",
+                                                         "task timeout", "auto-replan timeout"};
 
 }  // namespace
 

@@ -38,8 +38,7 @@ inline constexpr int kFaultNone = 0;
 inline constexpr int kFaultGrasp = 1;    // approach + grasp: no stable grasp in time
 inline constexpr int kFaultRelease = 2;  // release: the grip did not survive the hand-over
 inline constexpr int kFaultTask = 3;     // a task ran past its timeout
-inline constexpr int kFaultAction = 4;   // a regrasp FSM action ran past its timeout
-inline constexpr int kFaultReplan = 5;   // an auto-replan episode ran past its timeout
+inline constexpr int kFaultReplan = 4;   // an auto-replan episode ran past its timeout
 // "none", "grasp timeout", ...; "?" for anything else
 std::string_view FaultName(int fault);
 

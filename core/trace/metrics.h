@@ -7,7 +7,7 @@
 //                   fewer than two fingertip pads touched it for `drop_time`, after the release
 //   never_released  the human still held the object at the end (a grasp that never became
 //                   stable, a grasp or release timeout)
-//   stuck           a task, regrasp action or auto-replan episode ran past its timeout
+//   stuck           a task or an auto-replan episode ran past its timeout
 //                   (task/fault), or the run ended with the controller's tasks unfinished
 //   ok              none of these
 // whichever happened first; with the time [s] and a reason in words.
