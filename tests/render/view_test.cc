@@ -113,10 +113,11 @@ TEST_F(ViewTest, LiveScenarioStepsAndShowsTheObject) {
 
 TEST_F(ViewTest, ReplayScrubsWithTheSlider) {
   const std::string run = (dir_ / "run").string();
+  // 2 s of the Fig. 8 task: the run completes with its task unfinished (outcome stuck, exit 1)
   ASSERT_EQ(std::system(("'" + kBin + "' run '" + kScenario + "' --out '" + run +
-                         "' --set duration=2.0 --quiet --no-video >/dev/null")
+                         "' --set duration=2.0 --quiet --no-video >/dev/null 2>&1")
                             .c_str()),
-            0);
+            256);
   ASSERT_EQ(View(run, "slider 0.05; shot " + Shot("early.png") + "; slider 0.95; shot " +
                           Shot("late.png")),
             0);
