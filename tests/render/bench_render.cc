@@ -225,7 +225,9 @@ BENCHMARK(BM_RecordSample)->Iterations(1)->Unit(benchmark::kSecond);
 // from copies of the state, so the run should cost about max(simulate, render), not the sum.
 double WallOf(const std::string& cmd) {
   const auto t0 = Clock::now();
-  if (std::system((cmd + " >/dev/null 2>&1").c_str()) != 0)
+  // exit 1 is a run that completed with an outcome other than ok (a short run: stuck)
+  const int status = std::system((cmd + " >/dev/null 2>&1").c_str());
+  if (status != 0 && status != 256)
     throw std::runtime_error("failed: " + cmd);
   return Seconds(t0, Clock::now());
 }

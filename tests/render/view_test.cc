@@ -137,9 +137,9 @@ TEST(Render, ReplayIsRecordedInTheManifest) {
   const fs::path run = fs::path(testing::TempDir()) / ("inhand_replay_" + std::to_string(getpid()));
   fs::remove_all(run);
   ASSERT_EQ(std::system(("'" + kBin + "' run '" + kScenario + "' --out '" + run.string() +
-                         "' --set duration=0.2 --quiet --no-video >/dev/null")
+                         "' --set duration=0.2 --quiet --no-video >/dev/null 2>&1")
                             .c_str()),
-            0);
+            256);  // 0.2 s: the human still holds the object, outcome never_released, exit 1
   ASSERT_EQ(
       std::system(("'" + kBin + "' render '" + run.string() + "' --fps 10 >/dev/null").c_str()), 0);
   EXPECT_TRUE(fs::exists(run / "video.front.mp4"));
