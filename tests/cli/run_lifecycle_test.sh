@@ -84,7 +84,9 @@ grep -q "no process holds the folder (killed or crashed)" plot_err.txt \
 "$bin" run "$scn" --out kill --quiet --set duration=0.2 2>err.txt; rc=$?
 [ $rc -eq 2 ] && grep -q "holds a previous run (incomplete" err.txt \
   || fail "a killed run's folder must be refused without --force ($rc): $(cat err.txt)"
-"$bin" run "$scn" --out kill --quiet --set duration=0.2 --force || fail "--force over a killed run"
+# (0.2 s: the human still holds the object, an honest never_released outcome, exit 1)
+"$bin" run "$scn" --out kill --quiet --set duration=0.2 --force 2>/dev/null; rc=$?
+[ $rc -le 1 ] || fail "--force over a killed run ($rc)"
 [ "$(status kill)" = complete ] || fail "the forced run's manifest"
 
 # --- SIGKILL right after metrics.json (while figures are drawn): never looks complete
