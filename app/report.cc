@@ -331,7 +331,7 @@ CaseResult ReadCaseResult(const std::string& case_dir) {
       r.status = m.value("status", std::string("unknown"));
       r.wall_seconds = m.value("wall_seconds", 0.0);
     } else if (fs::exists(dir)) {
-      r.status = "running";  // started, never finished (or still going)
+      r.status = "unfinished";  // started and never finished, or still running
     }
   } catch (const nlohmann::json::exception&) {
     r.status = "unreadable";

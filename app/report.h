@@ -17,7 +17,7 @@ namespace inhand::app {
 
 // what one case's folder says
 struct CaseResult {
-  std::string status;   // manifest status (complete, failed, interrupted, running) or missing
+  std::string status;   // manifest status (complete, failed, interrupted), unfinished or missing
   std::string outcome;  // metrics' outcome, else ok/dropped from `dropped`, else the status
   std::map<std::string, double> numbers;       // metrics.json flattened to dotted keys
   std::map<std::string, std::string> strings;  // its string values (e.g. state sequences)

@@ -187,11 +187,12 @@ std::vector<std::string> ParseSets(const YAML::Node& node, const std::string& fi
   return sets;
 }
 
-// a sweep file is YAML with a `scenario:` key; anything else is taken for a scenario
+// a sweep file is YAML with a top-level `scenario:` key (no scenario has one); anything else is
+// taken for a scenario
 bool IsSweepFile(const std::string& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path);
-    return root.IsMap() && root["scenario"] && (root["grid"] || root["grids"] || root["seeds"]);
+    return root.IsMap() && root["scenario"];
   } catch (const YAML::Exception&) {
     return false;
   }
@@ -587,7 +588,7 @@ SweepPlan PlanSweep(const SweepArgs& a) {
     if (!fs::is_regular_file(a.input)) throw std::runtime_error(a.input + ": no such file");
     if (a.grids.empty() && a.seeds.empty())
       throw std::runtime_error(a.input +
-                               ": not a sweep file (no scenario: with grid:/grids:/seeds:); "
+                               ": not a sweep file (no top-level scenario: key); "
                                "to sweep a scenario give --grid key=v1,v2 or --seeds");
     plan.scenario = fs::weakly_canonical(fs::absolute(a.input));
     plan.name = fs::path(a.input).stem().string() + "_sweep";

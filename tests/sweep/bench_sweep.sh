@@ -40,6 +40,15 @@ ratio="$(awk -v a="$t1" -v b="$tj" 'BEGIN { print a / b }')"
 printf 'sweep %s: %d cases\n' "$(basename "$sweep")" "$cases"
 printf '  -j 1: %7.1f s  %.3f cases/s\n' "$t1" "$(awk -v n="$cases" -v t="$t1" 'BEGIN { print n / t }')"
 printf '  -j %d: %7.1f s  %.3f cases/s\n' "$jobs" "$tj" "$(awk -v n="$cases" -v t="$tj" 'BEGIN { print n / t }')"
+# pool occupancy: the cases' own wall time over the sweep's; about N when N workers stay busy,
+# whatever else slows each case down (on a shared machine, a low ratio with occupancy near N
+# means the cores were busy with other work, not that the pool idled)
+occupancy() {  # jobs seconds
+  cat "$tmp/j$1"/cases/*/manifest.json | awk -v t="$2" -F': ' '
+    /"wall_seconds"/ { gsub(/[ ,]/, "", $2); s += $2 } END { printf "%.2f", s / t }'
+}
+printf '  pool occupancy (case wall time / sweep wall time): -j 1 %s, -j %d %s\n' \
+  "$(occupancy 1 "$t1")" "$jobs" "$(occupancy "$jobs" "$tj")"
 printf 'throughput ratio -j %d / -j 1: %.2f\n' "$jobs" "$ratio"
 cmp "$tmp/j1/summary.csv" "$tmp/j$jobs/summary.csv" > /dev/null ||
   { echo "FAIL: -j 1 and -j $jobs summaries differ"; exit 1; }
