@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -156,13 +157,27 @@ Grid ParseGrid(const YAML::Node& node, const std::string& file, const std::strin
       a.keys.push_back(key);
       for (size_t i = 0; i < list.size(); ++i) a.values[i].push_back(FlowText(list[i]));
     };
+    std::optional<YAML::Node> labels;
     if (kv.second.IsMap()) {
-      for (const auto& sub : kv.second)
-        add_key(sub.first.as<std::string>(), sub.second, path + "." + sub.first.as<std::string>());
+      for (const auto& sub : kv.second) {
+        const std::string key = sub.first.as<std::string>();
+        if (key == "label")
+          labels = sub.second;
+        else
+          add_key(key, sub.second, path + "." + key);
+      }
+      if (a.keys.empty()) FailAt(file, kv.second, path, "a linked axis needs at least one key");
     } else {
       add_key(name, kv.second, path);
     }
-    for (const auto& v : a.values) a.labels.push_back(v.front());
+    if (labels) {  // names for the values, e.g. +x for [1, 0, 0]
+      if (!labels->IsSequence() || labels->size() != a.values.size())
+        FailAt(file, *labels, path + ".label",
+               "must be a list of " + std::to_string(a.values.size()) + " names");
+      for (const auto& l : *labels) a.labels.push_back(l.as<std::string>());
+    } else {
+      for (const auto& v : a.values) a.labels.push_back(v.front());
+    }
     grid.push_back(std::move(a));
   }
   return grid;
@@ -200,11 +215,12 @@ bool IsSweepFile(const std::string& path) {
 
 // ---- case names --------------------------------------------------------------------------------
 
-// [A-Za-z0-9.-] kept, runs of anything else become one '_'
+// [A-Za-z0-9.+-] kept, runs of anything else become one '_'
 std::string SafeName(const std::string& text) {
   std::string out;
   for (char c : text) {
-    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-';
+    const bool keep =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+';
     if (keep)
       out += c;
     else if (!out.empty() && out.back() != '_')

@@ -13,7 +13,8 @@
 //   metrics: [orientation.rms_error_rad]           # headline columns of summary.md
 //   rms_metric: orientation.rms_error_rad          # aggregated as mean/worst per grid value
 // A grid axis is `key.path: [values]`, or a linked axis `name: {key.path: [values], ...}` whose
-// keys take their i-th values together (e.g. the object's and the pads' friction).
+// keys take their i-th values together (e.g. the object's and the pads' friction); a linked
+// axis may name its values (`label: [+x, -x]`), else the first key's values name them.
 #pragma once
 
 #include <cstdint>
