@@ -362,15 +362,20 @@ CaseResult ReadCaseResult(const std::string& case_dir) {
     r.outcome = r.strings["outcome"];
   else
     r.outcome = r.numbers.count("dropped") && r.numbers["dropped"] > 0.5 ? "dropped" : "ok";
+  // the storyboard (run folder or figures/) first, then the video, then the figures
+  if (fs::exists(dir / "storyboard.png")) r.figures.push_back("storyboard.png");
+  if (fs::exists(dir / "video.mp4")) r.figures.push_back("video.mp4");
   if (fs::is_directory(dir / "figures")) {
+    const size_t first = r.figures.size();
     for (const auto& e : fs::directory_iterator(dir / "figures"))
       if (e.path().extension() == ".png")
         r.figures.push_back("figures/" + e.path().filename().string());
-    std::sort(r.figures.begin(), r.figures.end(), [](const std::string& a, const std::string& b) {
-      const bool sa = a.find("storyboard") != std::string::npos;
-      const bool sb = b.find("storyboard") != std::string::npos;
-      return sa != sb ? sa : a < b;
-    });
+    std::sort(r.figures.begin() + first, r.figures.end(),
+              [](const std::string& a, const std::string& b) {
+                const bool sa = a.find("storyboard") != std::string::npos;
+                const bool sb = b.find("storyboard") != std::string::npos;
+                return sa != sb ? sa : a < b;
+              });
   }
   return r;
 }

@@ -23,7 +23,8 @@ struct CaseResult {
   std::map<std::string, std::string> strings;  // its string values (e.g. state sequences)
   std::vector<std::string> key_order;          // metrics keys in file order
   double wall_seconds = 0;
-  std::vector<std::string> figures;  // PNGs under figures/, relative to the case folder
+  // storyboard.png, video.mp4 and figures/*.png, relative to the case folder
+  std::vector<std::string> figures;
 };
 
 CaseResult ReadCaseResult(const std::string& case_dir);

@@ -19,6 +19,11 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$bin" sweep "$src/scenarios/paper/fig8_sphere_rotate_x.yaml" \
   --grid object.mass=0.05,1.0 --set duration=8 --set outputs.video=false -j 2 -q --out "$tmp/s"
 [ -f "$tmp/s/report.html" ] || fail "no report"
+# a storyboard (written by runs with video) is linked first: stand one in and collect again
+cp "$tmp/s/cases/mass-0.05/figures/fig8a_rotation.png" "$tmp/s/cases/mass-0.05/storyboard.png"
+"$bin" sweep --collect "$tmp/s" -q
+grep -q 'href="cases/mass-0.05/storyboard.png">storyboard</a>' "$tmp/s/report.html" ||
+  fail "storyboard not linked"
 # only the report, copied away from the runs: the page must not need them to render
 mkdir "$tmp/alone" && cp "$tmp/s/report.html" "$tmp/alone/"
 
