@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/run_folder.h"
 #include "render/plot.h"
 
 namespace inhand::app {
@@ -25,22 +26,6 @@ std::string ReadFile(const fs::path& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
-
-void WriteFileAtomically(const std::string& path_text, const std::string& text) {
-  const fs::path path(path_text);
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
-namespace {
 
 void Flatten(const nlohmann::ordered_json& j, const std::string& prefix, CaseResult* r) {
   for (auto it = j.begin(); it != j.end(); ++it) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run_folder.h"  // WriteFileAtomically
 #include "app/sweep.h"
 
 namespace inhand::app {
@@ -28,9 +29,6 @@ struct CaseResult {
 };
 
 CaseResult ReadCaseResult(const std::string& case_dir);
-
-// writes a whole file through a temporary and a rename: never a half-written file
-void WriteFileAtomically(const std::string& path, const std::string& text);
 
 // true when the case's manifest says complete (a resumed sweep skips it)
 bool CaseComplete(const std::string& case_dir);
