@@ -1,4 +1,15 @@
 include(GoogleTest)
+# Under the sanitizers (asan preset), Mesa's llvmpipe driver, which EGL dlopens and eglTerminate
+# unloads, leaves small allocations whose stacks point into the unloaded driver: LeakSanitizer
+# cannot name the module, so no suppression in tests/sanitizers/lsan.supp can match them. The
+# tests whose processes open GL run with leak detection off (ASan and UBSan still check them);
+# every other test keeps LeakSanitizer.
+option(INHAND_SANITIZE "The build is instrumented with ASan/UBSan (set by the asan preset)" OFF)
+set(INHAND_GL_TEST_PROPERTIES)
+if(INHAND_SANITIZE)
+  set(INHAND_GL_TEST_PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1")
+endif()
 if(INHAND_FUZZ)  # the fuzz build (clang, sanitizers): the fuzzer and its runs only
   add_subdirectory(fuzz)
   return()

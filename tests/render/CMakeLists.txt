@@ -12,7 +12,7 @@ target_link_libraries(render_gl_test PRIVATE inhand_render opencv_core opencv_im
                       opencv_videoio GTest::gtest_main)
 target_compile_definitions(render_gl_test PRIVATE
   INHAND_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-gtest_discover_tests(render_gl_test PROPERTIES LABELS render)
+gtest_discover_tests(render_gl_test PROPERTIES LABELS render ${INHAND_GL_TEST_PROPERTIES})
 
 # bench_render: SceneRenderer fps against MuJoCo's record sample (not a ctest test)
 if(INHAND_BUILD_BENCHMARKS OR NOT DEFINED INHAND_BUILD_BENCHMARKS)
@@ -47,7 +47,8 @@ function(inhand_cli_gtest name source library timeout)
   add_dependencies(${name} inhand)
   target_compile_definitions(${name} PRIVATE
     INHAND_BIN="$<TARGET_FILE:inhand>" INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS render TIMEOUT ${timeout})
+  gtest_discover_tests(${name} PROPERTIES LABELS render TIMEOUT ${timeout}
+                       ${INHAND_GL_TEST_PROPERTIES})
 endfunction()
 
 # the viewer in an Xvfb window (skipped with the reason where no X server starts)

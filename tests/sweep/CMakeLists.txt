@@ -10,7 +10,7 @@ add_test(NAME sweep_report
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh ${sweep_args}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_report.png)
 set_tests_properties(sweep_report PROPERTIES LABELS "report;sweep" TIMEOUT 300
-  SKIP_RETURN_CODE 77)
+  SKIP_RETURN_CODE 77 ${INHAND_GL_TEST_PROPERTIES})
 
 add_test(NAME sweep_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${sweep_args})
 set_tests_properties(sweep_slurm PROPERTIES LABELS "slurm;sweep" TIMEOUT 600

@@ -23,7 +23,8 @@ gtest_discover_tests(workbench_long_tests PROPERTIES LABELS long TIMEOUT 600
 # the command line as a user types it
 add_test(NAME cli_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke_test.sh $<TARGET_FILE:inhand> ${INHAND_SOURCE_DIR})
-set_tests_properties(cli_smoke PROPERTIES LABELS "workbench;cli" TIMEOUT 300)
+set_tests_properties(cli_smoke PROPERTIES LABELS "workbench;cli" TIMEOUT 300
+                     ${INHAND_GL_TEST_PROPERTIES})
 
 if(INHAND_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
