@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/run_folder.h"
+#include "core/common/markup.h"
 #include "render/plot.h"
 
 namespace inhand::app {
@@ -66,28 +67,7 @@ std::string MdCell(const std::string& s) {
   return out;
 }
 
-std::string Html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string Html(const std::string& s) { return EscapeMarkup(s); }
 
 // a column header that may wrap after its dots and underscores
 std::string HtmlHeader(const std::string& s) {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/common/markup.h"
+
 namespace inhand::sim {
 namespace {
 
@@ -19,32 +21,7 @@ struct Xml {
 
 // a string as the text of an XML attribute value: names from the scenario and the URDF never
 // change the structure of the scene
-std::string Esc(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // control characters are not allowed in XML 1.0 at all
-        out += (static_cast<unsigned char>(c) < 0x20 && c != '\t') ? '?' : c;
-    }
-  }
-  return out;
-}
+std::string Esc(const std::string& text) { return EscapeMarkup(text); }
 
 // a string inside an XML comment: "--" may not appear there
 std::string CommentText(const std::string& text) {
@@ -241,13 +218,15 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   x.Line() << "<asset>\n";
   x.Line() << "  <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.92 0.92 0.92\" "
               "rgb2=\"0.82 0.82 0.82\" width=\"256\" height=\"256\"/>\n";
-  x.Line() << "  <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.62 0.66 0.72\" "
-              "rgb2=\"0.2 0.22 0.26\" width=\"64\" height=\"64\"/>\n";
+  x.Line()
+      << "  <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.62 0.66 0.72\" "
+         "rgb2=\"0.2 0.22 0.26\" width=\"64\" height=\"64\"/>\n";
   x.Line() << "  <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n";
   // a high-contrast checker (cream and navy, neither a role colour nor the force magenta)
   // makes the object's rotation visible in a 640x480 video
-  x.Line() << "  <texture name=\"object\" type=\"cube\" builtin=\"checker\" rgb1=\"0.95 0.93 0.85\" "
-              "rgb2=\"0.1 0.14 0.4\" width=\"64\" height=\"64\"/>\n";
+  x.Line()
+      << "  <texture name=\"object\" type=\"cube\" builtin=\"checker\" rgb1=\"0.95 0.93 0.85\" "
+         "rgb2=\"0.1 0.14 0.4\" width=\"64\" height=\"64\"/>\n";
   x.Line() << "  <material name=\"object\" texture=\"object\" texuniform=\"false\"/>\n";
   x.Line() << "</asset>\n";
   x.Line() << "<worldbody>\n";
