@@ -56,7 +56,7 @@ struct RunOptions {
 };
 
 struct RunResult {
-  bool ok = false;  // the run completed (its outcome may still be a failure, see `outcome`)
+  bool ok = false;     // the run completed (its outcome may still be a failure, see `outcome`)
   std::string status;  // "complete", "failed" or "interrupted" (as the manifest says)
   int signal = 0;      // the stop request's signal number, when interrupted
   std::string error;

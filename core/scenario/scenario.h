@@ -95,7 +95,7 @@ struct OutputSpec {
   double force_scale = 0.02;        // force arrow length per newton in the video [m/N]
   double min_arrow_length = 0.012;  // shortest arrow for a non-zero force [m]
   bool storyboard = true;           // figures/storyboard.png with a video: a frame per state change
-  int trace_decimation = 1;  // write every n-th control tick
+  int trace_decimation = 1;         // write every n-th control tick
 };
 
 struct Scenario {

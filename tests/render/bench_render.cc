@@ -227,8 +227,7 @@ double WallOf(const std::string& cmd) {
   const auto t0 = Clock::now();
   // exit 1 is a run that completed with an outcome other than ok (a short run: stuck)
   const int status = std::system((cmd + " >/dev/null 2>&1").c_str());
-  if (status != 0 && status != 256)
-    throw std::runtime_error("failed: " + cmd);
+  if (status != 0 && status != 256) throw std::runtime_error("failed: " + cmd);
   return Seconds(t0, Clock::now());
 }
 
