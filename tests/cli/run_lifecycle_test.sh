@@ -23,7 +23,12 @@ wait_for() {
 "$bin" run "$scn" --out A --quiet --set duration=3 --set outputs.figures=false 2>a_err.txt &
 a=$!; pids+=("$a")
 wait_for A/trace.partial.csv 1
+# The first run takes well under a second on a quiet machine, so it is paused (SIGSTOP) while
+# the second one tries the folder: the folder is then held for certain, not by a race.
+kill -STOP "$a"
+[ -f A/trace.partial.csv ] || fail "the first run finished before it could be paused"
 "$bin" run "$scn" --out A --quiet --set duration=1 2>b_err.txt; rc=$?
+kill -CONT "$a"
 [ $rc -eq 2 ] || fail "a second run into a held folder must exit 2, got $rc"
 grep -q "A: in use by another run (pid $a on " b_err.txt || fail "refusal must name the holder: $(cat b_err.txt)"
 wait "$a" || fail "the first run failed: $(cat a_err.txt)"
