@@ -1,6 +1,8 @@
 #include "render/scene_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -292,15 +294,53 @@ void SceneRenderer::Draw(const mjData* d, const Overlay& overlay, const mjrRect&
 }
 
 void SceneRenderer::ReadPixels(const mjrRect& viewport, Frame* frame) {
-  bottom_up_.resize(3 * static_cast<size_t>(viewport.width) * viewport.height);
-  mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
   frame->width = viewport.width;
   frame->height = viewport.height;
+  const size_t pixels = static_cast<size_t>(viewport.width) * viewport.height;
+  frame->rgb.resize(3 * pixels);
   const size_t row = 3 * static_cast<size_t>(viewport.width);
-  frame->rgb.resize(row * viewport.height);
-  for (int y = 0; y < viewport.height; ++y)
-    std::memcpy(frame->rgb.data() + row * y, bottom_up_.data() + row * (viewport.height - 1 - y),
-                row);
+  if (context_.currentBuffer != mjFB_OFFSCREEN) {
+    bottom_up_.resize(3 * pixels);
+    mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
+    for (int y = 0; y < viewport.height; ++y)
+      std::memcpy(frame->rgb.data() + row * y, bottom_up_.data() + row * (viewport.height - 1 - y),
+                  row);
+    return;
+  }
+  // The offscreen buffer, read as mjr_readPixels does (resolve the multisampled buffer into
+  // the single-sample one, then glReadPixels), but as 4-byte RGBA: that is the buffer's own
+  // layout, which Mesa copies row by row, where packing to 3-byte RGB goes through its generic
+  // per-pixel conversion. The alpha byte is dropped while the rows are flipped top-down.
+  GLint read_fbo = 0, draw_fbo = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fbo);
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fbo);
+  if (context_.offSamples > 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context_.offFBO_r);
+    glBlitFramebuffer(viewport.left, viewport.bottom, viewport.left + viewport.width,
+                      viewport.bottom + viewport.height, viewport.left, viewport.bottom,
+                      viewport.left + viewport.width, viewport.bottom + viewport.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO_r);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO);
+  }
+  bottom_up_.resize(4 * pixels);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(viewport.left, viewport.bottom, viewport.width, viewport.height, GL_RGBA,
+               GL_UNSIGNED_BYTE, bottom_up_.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fbo);
+  for (int y = 0; y < viewport.height; ++y) {
+    const uint8_t* src =
+        bottom_up_.data() + 4 * static_cast<size_t>(viewport.width) * (viewport.height - 1 - y);
+    uint8_t* dst = frame->rgb.data() + row * y;
+    for (int x = 0; x < viewport.width; ++x, src += 4, dst += 3) {
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+    }
+  }
 }
 
 void SceneRenderer::Render(const mjData* d, const Overlay& overlay, Frame* frame) {
