@@ -51,9 +51,10 @@ TraceTable ReadTrace(const TraceToRead& t) {
 }
 
 std::vector<std::string> Figures(const TraceToRead& trace, const std::string& out_dir,
-                                 const std::string& title) {
+                                 const std::string& title, bool degrees = false) {
   FigureOptions o;
   o.title_suffix = title;
+  o.degrees = degrees;
   return WritePaperFigures(ReadTrace(trace), out_dir, o);
 }
 
@@ -195,7 +196,8 @@ int CmdPlot(const PlotArgs& a) {
     const TraceToRead trace = LocateTrace(a.run, "plot");
     const std::string out =
         a.out.empty() ? (fs::path(trace.path).parent_path() / "figures").string() : a.out;
-    for (const auto& f : Figures(trace, out, trace.what)) std::printf("wrote %s\n", f.c_str());
+    for (const auto& f : Figures(trace, out, trace.what, a.degrees))
+      std::printf("wrote %s\n", f.c_str());
     return 0;
   } catch (const std::exception& e) {
     return BadInput(e.what());

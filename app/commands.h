@@ -30,6 +30,7 @@ struct DiffArgs {
 
 struct PlotArgs {
   std::string run, out;
+  bool degrees = false;  // Fig. 8a in degrees (default: radians, as the paper)
 };
 
 struct RenderArgs {

@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
   app::PlotArgs plot_args;
   plot->add_option("run", plot_args.run, "a run folder or a trace.csv")->required();
   plot->add_option("-o,--out", plot_args.out, "figure folder (default RUN/figures)");
+  plot->add_flag("--degrees", plot_args.degrees,
+                 "Fig. 8a in degrees (default: rad, the paper's unit)");
   add(plot, [&] { return app::CmdPlot(plot_args); });
 
   auto* render = cli.add_subcommand("render", "re-render a run from its trace");

@@ -235,6 +235,7 @@ RunFolderState ReadRunFolder(const fs::path& dir) {
     st.status = j.value("status", "");
     st.error = j.value("error", "");
     st.signal = j.value("signal", "");
+    st.name = j.value("name", "");
     st.simulated_seconds = j.value("simulated_seconds", -1.0);
     st.duration = j.value("duration", -1.0);
   } catch (const std::exception& e) {
@@ -278,14 +279,16 @@ TraceToRead LocateTrace(const std::string& run_or_trace, const std::string& comm
   if (folder.empty()) return t;
   const RunFolderState st = ReadRunFolder(folder);
   if (t.path.empty()) t.path = st.trace.string();
+  t.what = st.name;  // figure titles name the scenario, as a run's own figures do
   if (st.complete()) return t;
   t.partial = true;
-  t.what = "[partial run]";
+  std::string mark = "[partial run]";
   if (st.status == "interrupted" && st.simulated_seconds >= 0) {
     char buf[64];
     std::snprintf(buf, sizeof(buf), "[partial: interrupted at t=%.2f s]", st.simulated_seconds);
-    t.what = buf;
+    mark = buf;
   }
+  t.what = t.what.empty() ? mark : t.what + " " + mark;
   log().warn("{} is not a finished run ({}): {} reads the partial trace {}", folder.string(),
              st.Describe(), command, fs::path(t.path).filename().string());
   return t;

@@ -71,6 +71,7 @@ struct RunFolderState {
   double simulated_seconds = -1;  // time reached, where the manifest says
   double duration = -1;           // the scenario's duration, where the manifest says
   std::string signal;             // an interrupted run's signal
+  std::string name;               // the scenario's name, where the manifest says
   std::filesystem::path trace;    // trace.csv, or trace.partial.csv when only that exists
 
   bool complete() const { return status == "complete"; }

@@ -11,6 +11,9 @@ set: {outputs.video: false}
 seeds: 1-3
 rms_metric: orientation.rms_error_rad
 metrics:
+  - rotation.about_axis_rad
+  - rotation.rate_about_axis_rad_per_s
+  - rotation.off_axis_max_rad
   - rotation.cumulative_x_rad
   - rotation.cumulative_y_rad
   - rotation.cumulative_z_rad

@@ -82,6 +82,10 @@ grep -q "nosuch" err.txt || fail "unknown camera message: $(cat err.txt)"
 rm -rf vid/figures
 "$bin" plot vid >/dev/null || fail "plot"
 ls vid/figures/*.png >/dev/null 2>&1 || fail "plot wrote no figures"
+# --degrees redraws Fig. 8a only (its axis in degrees); the other figures are the same pictures
+"$bin" plot vid --degrees -o deg >/dev/null || fail "plot --degrees"
+cmp -s vid/figures/fig8a_rotation.png deg/fig8a_rotation.png && fail "--degrees left Fig. 8a as it was"
+cmp -s vid/figures/contact_forces.png deg/contact_forces.png || fail "--degrees changed contact_forces"
 
 # --version, --log-level
 "$bin" --version >ver.txt || fail "--version"
