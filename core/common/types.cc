@@ -1,6 +1,12 @@
 #include "core/common/types.h"
 
 namespace inhand {
+namespace {
+
+constexpr std::array<std::string_view, 4> kPrimitiveNames = {"none", "position", "composite",
+                                                             "hybrid"};
+
+}  // namespace
 
 bool FingerFromLetter(char c, Finger* out) {
   for (Finger f : kAllFingers) {
@@ -22,6 +28,20 @@ std::string_view RoleName(FingerRole r) {
       return "explore";
   }
   return "?";
+}
+
+std::string_view ToString(PrimitiveKind k) { return NameOfCode(kPrimitiveNames, Code(k)); }
+
+std::string_view PrimitiveName(int code) { return NameOfCode(kPrimitiveNames, code); }
+
+bool PrimitiveFromName(std::string_view name, PrimitiveKind* out) {
+  for (size_t i = 0; i < kPrimitiveNames.size(); ++i) {
+    if (kPrimitiveNames[i] == name) {
+      *out = static_cast<PrimitiveKind>(i);
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace inhand

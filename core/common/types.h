@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <string_view>
 
 namespace inhand {
@@ -33,6 +34,31 @@ using FingerJoints = Eigen::Matrix<double, kJointsPerFinger, 1>;
 enum class FingerRole : int { kFree = 0, kGrip = 1, kExplore = 2 };
 std::string_view RoleName(FingerRole r);
 
+// the DMPL finger primitives (paper §III.A), which are also the local controller's laws
+enum class PrimitiveKind : int {
+  kNone = 0,       // hold the last joint targets
+  kPosition = 1,   // finger position control (free motion)
+  kComposite = 2,  // finger composite control (contact, force)
+  kHybrid = 3,     // finger hybrid control (exploring)
+};
+// "none", "position", "composite", "hybrid"
+std::string_view ToString(PrimitiveKind k);
+// the name of a primitive code read from a trace; "?" for anything else
+std::string_view PrimitiveName(int code);
+// false for a name not in the list above
+bool PrimitiveFromName(std::string_view name, PrimitiveKind* out);
+
+// the numeric code of a vocabulary's value, as ControlCommand and the trace carry it
+template <class Enum>
+constexpr int Code(Enum e) {
+  return static_cast<int>(e);
+}
+// names[code], or "?" for a code outside the table
+template <size_t N>
+constexpr std::string_view NameOfCode(const std::array<std::string_view, N>& names, int code) {
+  return code >= 0 && code < static_cast<int>(N) ? names[code] : "?";
+}
+
 // one fingertip's tactile sensor: contact flag, contact point and normal force magnitude only
 // (no force direction), as a real fingertip sensor would give
 struct TactileReading {
@@ -59,7 +85,7 @@ struct SensorFrame {
 // per-finger status the controller reports for the trace and the overlays
 struct FingerStatus {
   FingerRole role = FingerRole::kFree;
-  int primitive = 0;           // controller-defined primitive code (see task layer)
+  int primitive = 0;           // Code(PrimitiveKind) of the primitive driving the finger
   double force_desired = 0.0;  // [N]; 0 where the finger is not force controlled
 };
 
@@ -67,8 +93,10 @@ struct FingerStatus {
 struct ControlCommand {
   JointVector q_desired = JointVector::Zero();  // joint servo targets [rad]
   std::array<FingerStatus, kNumFingers> finger{};
-  int task_state = 0;  // statechart / regrasp FSM state code (1..5 = S1..S5 while regrasping)
-  int task_phase = 0;  // controller-defined phase code (approach, grasp, hold, manipulate, ...)
+  // the controller's codes (for the ManipulationController Code(RegraspState) and
+  // Code(TaskPhase), core/task/phases.h): the trace keeps numbers
+  int task_state = 0;  // regrasp FSM state code (1..5 = S1..S5 while regrasping)
+  int task_phase = 0;  // phase code (approach, grasp, hold, manipulate, ...)
   // the grasp is stable: the human holding the object may let go (paper Fig. 5)
   bool release_object = false;
   // desired object motion relative to the pose at the start of the current manipulation,
@@ -82,8 +110,8 @@ struct ControlCommand {
   // the target object pose O' the controller steers to this tick (palm frame, its own estimate)
   bool target_valid = false;
   Pose target = Pose::Identity();
-  // how the controller's work stands: a phase that ran past its timeout (code, core/task/
-  // phases.h; 0 none), and whether tasks it was given are still unfinished
+  // how the controller's work stands: a phase that ran past its timeout (Code(TaskFault),
+  // core/task/phases.h; 0 none), and whether tasks it was given are still unfinished
   int fault = 0;
   bool pending = false;
 };

@@ -71,7 +71,8 @@ ControlCommand JointGrasp::Step(const SensorFrame& frame) {
     }
     qf = qf.cwiseMax(model_.Lower(f)).cwiseMin(model_.Upper(f));
     HandModel::Place(f, qf, &q_des_);
-    cmd.finger[i].primitive = touched_[i] ? 2 : 1;
+    cmd.finger[i].primitive =
+        Code(touched_[i] ? PrimitiveKind::kComposite : PrimitiveKind::kPosition);
   }
   cmd.q_desired = q_des_;
 

@@ -24,7 +24,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
     tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
     state_[i] = FingerLawState{};
     state_[i].x_ref = state_[i].x_cmd = model_.TipPosition(f, HandModel::Slice(q_des_, f));
-    law_[i] = FingerLaw::kHold;
+    law_[i] = PrimitiveKind::kNone;
     contact_[i] = tip_[i];
     normal_[i] = direction_[i] = Vec3::Zero();
     contact_time_[i] = -1e300;
@@ -55,7 +55,7 @@ bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
   std::array<bool, kNumFingers> grip{};
   std::array<Vec3, kNumFingers> points{};
   for (int i = 0; i < kNumFingers; ++i) {
-    grip[i] = law_[i] == FingerLaw::kComposite && frame.tactile[i].in_contact;
+    grip[i] = law_[i] == PrimitiveKind::kComposite && frame.tactile[i].in_contact;
     points[i] = frame.tactile[i].point;
   }
   return estimator_.Update(frame.object, grip, points);
@@ -69,11 +69,11 @@ ForcePlan LocalManipulationController::PlanForces(
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     const FingerAssignment& a = assignment[i];
-    if (a.law != FingerLaw::kComposite && a.law != FingerLaw::kHybrid) continue;
+    if (a.law != PrimitiveKind::kComposite && a.law != PrimitiveKind::kHybrid) continue;
     if (frame.t - contact_time_[i] > config_.max_lost_time) continue;
     PlannedContact c;
     c.point = contact_[i];
-    if (a.law == FingerLaw::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
+    if (a.law == PrimitiveKind::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
     if (config_.normal_directions) c.direction = normal_[i];
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
@@ -126,7 +126,7 @@ LocalOutput LocalManipulationController::Step(
       u = out.plan.direction[slot[i]];
       f_des = out.plan.magnitude[slot[i]];
     }
-    if (a.law == FingerLaw::kHybrid) {
+    if (a.law == PrimitiveKind::kHybrid) {
       if (!normal_[i].isZero()) u = normal_[i];
       f_des = a.force;
     }
@@ -134,20 +134,20 @@ LocalOutput LocalManipulationController::Step(
     if (f_des < 0) f_des = config_.force.grip_force;
 
     if (a.law != law_[i]) {
-      if (a.law == FingerLaw::kPosition) composite_.StartPosition(&s, tip_[i]);
-      if (a.law == FingerLaw::kComposite || a.law == FingerLaw::kHybrid)
+      if (a.law == PrimitiveKind::kPosition) composite_.StartPosition(&s, tip_[i]);
+      if (a.law == PrimitiveKind::kComposite || a.law == PrimitiveKind::kHybrid)
         composite_.StartForce(&s, tip_[i], u, f_des, f_meas);
       law_[i] = a.law;
     }
 
     switch (a.law) {
-      case FingerLaw::kHold:
+      case PrimitiveKind::kNone:
         s.x_cmd = model_.TipPosition(f, HandModel::Slice(q_des_, f));
         break;
-      case FingerLaw::kPosition:
+      case PrimitiveKind::kPosition:
         composite_.Position(&s, a.goal, dt);
         break;
-      case FingerLaw::kComposite: {
+      case PrimitiveKind::kComposite: {
         Vec3 dp_ff = Vec3::Zero(), dp_fb = Vec3::Zero();
         if (object.active && a.manipulating) {
           const Vec3 p = tac.in_contact ? tac.point : tip_[i];
@@ -159,7 +159,7 @@ LocalOutput LocalManipulationController::Step(
         fo.force_desired = f_des;
         break;
       }
-      case FingerLaw::kHybrid:
+      case PrimitiveKind::kHybrid:
         composite_.Hybrid(&s, tip_[i], a.goal, u, f_des, f_meas, dt);
         fo.direction = u;
         fo.force_desired = f_des;
@@ -168,7 +168,7 @@ LocalOutput LocalManipulationController::Step(
     if (!u.isZero()) direction_[i] = u;
     fo.x_cmd = s.x_cmd;
 
-    if (a.law != FingerLaw::kHold) {
+    if (a.law != PrimitiveKind::kNone) {
       const IkResult r =
           ik_.Solve(f, s.x_cmd, HandModel::Slice(q_des_, f), HandModel::Slice(posture_, f));
       HandModel::Place(f, r.q, &q_des_);

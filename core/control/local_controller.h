@@ -41,10 +41,9 @@ struct LocalControllerConfig {
   double max_lost_time = 0.5;  // a lost contact's last point stays in the force plan [s]
 };
 
-enum class FingerLaw : int { kHold = 0, kPosition = 1, kComposite = 2, kHybrid = 3 };
-
+// the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)
 struct FingerAssignment {
-  FingerLaw law = FingerLaw::kHold;
+  PrimitiveKind law = PrimitiveKind::kNone;
   Vec3 goal = Vec3::Zero();   // position and hybrid laws: fingertip centre goal, palm frame
   double force = -1.0;        // composite: < 0 planned, else fixed; hybrid: the set force [N]
   bool manipulating = false;  // the object motion moves this finger's contact
@@ -58,7 +57,7 @@ struct ObjectTarget {
 };
 
 struct FingerOutput {
-  FingerLaw law = FingerLaw::kHold;
+  PrimitiveKind law = PrimitiveKind::kNone;
   Vec3 x_cmd = Vec3::Zero();
   Vec3 direction = Vec3::Zero();  // force direction on the object (composite, hybrid)
   double force_desired = 0.0;
@@ -118,7 +117,7 @@ class LocalManipulationController {
   JointVector q_des_ = JointVector::Zero();
   JointVector posture_ = JointVector::Zero();
   std::array<FingerLawState, kNumFingers> state_{};
-  std::array<FingerLaw, kNumFingers> law_{};
+  std::array<PrimitiveKind, kNumFingers> law_{};
   std::array<Vec3, kNumFingers> tip_{}, contact_{}, normal_{}, direction_{};
   std::array<double, kNumFingers> contact_time_{};
   Vec3 resultant_integral_ = Vec3::Zero();

@@ -57,9 +57,9 @@ ManipulationController::ManipulationController(const HandModel& model,
 void ManipulationController::Reset(const SensorFrame& first) {
   local_.Reset(first);
   if (config_.grasp.has_posture) local_.SetPosture(config_.grasp.posture);
-  phase_ = kPhaseApproach;
+  phase_ = TaskPhase::kApproach;
   convergence_ = config_.convergence;
-  fault_ = kFaultNone;
+  fault_ = TaskFault::kNone;
   replan_since_ = -1.0;
   phase_t_ = task_t_ = action_t_ = first.t;
   stable_since_ = settle_since_ = -1.0;
@@ -151,8 +151,10 @@ void ManipulationController::StepGrasp(const SensorFrame& frame) {
     const auto* c = dynamic_cast<const FingerCompositeControl*>(primitive_[i].get());
     if (c && c->touched()) ++touched;
   }
-  phase_ = touched == 0 ? kPhaseApproach : touched < kNumFingers ? kPhaseContact : kPhaseGrasp;
-  if (phase_ != kPhaseGrasp) return;
+  phase_ = touched == 0            ? TaskPhase::kApproach
+           : touched < kNumFingers ? TaskPhase::kContact
+                                   : TaskPhase::kGrasp;
+  if (phase_ != TaskPhase::kGrasp) return;
   const bool stable = std::all_of(primitive_.begin(), primitive_.end(),
                                   [](const auto& p) { return p->Converged(); });
   if (!stable) {
@@ -161,7 +163,7 @@ void ManipulationController::StepGrasp(const SensorFrame& frame) {
   }
   if (stable_since_ < 0) stable_since_ = frame.t;
   if (frame.t - stable_since_ >= config_.grasp.stable_time) {
-    phase_ = kPhaseReleaseRequested;
+    phase_ = TaskPhase::kReleaseRequested;
     phase_t_ = frame.t;
   }
 }
@@ -193,14 +195,14 @@ void ManipulationController::StartTask(const SensorFrame& frame) {
   SetManipulating(kAll);
   object_.reset();
   if (task_index_ >= config_.tasks.size()) {
-    phase_ = kPhaseEnd;
+    phase_ = TaskPhase::kEnd;
     return;
   }
   const TaskSpec& s = config_.tasks[task_index_];
   task_timeout_ = s.timeout >= 0 ? s.timeout : DefaultTimeout(s);
   motion_base_rotation_ = motion_base_translation_ = Vec3::Zero();
   ++motion_id_;
-  phase_ = s.kind == TaskSpec::Kind::kHold ? kPhaseHold : kPhaseTask;
+  phase_ = s.kind == TaskSpec::Kind::kHold ? TaskPhase::kHold : TaskPhase::kTask;
   switch (s.kind) {
     case TaskSpec::Kind::kHold:
       break;
@@ -356,18 +358,18 @@ void ManipulationController::StartPTask(const SensorFrame& frame, Finger f) {
   const Vec3 tip = model_->TipPosition(f, HandModel::Slice(frame.q, f));
   const ConvergenceConfig& c = config_.convergence;
   switch (p.primitive) {
-    case kPrimitivePosition:
+    case PrimitiveKind::kPosition:
       primitive_[i] =
           std::make_unique<FingerPositionControl>(goal, p.transition == Transition::kContact, c);
       break;
-    case kPrimitiveComposite:
+    case PrimitiveKind::kComposite:
       if (p.entry.in_contact)
         primitive_[i] = std::make_unique<FingerCompositeControl>(p.force, p.manipulating, c);
       else
         primitive_[i] = std::make_unique<FingerCompositeControl>(
             goal, goal - tip, config_.grasp.overshoot, p.force, p.manipulating, c);
       break;
-    case kPrimitiveHybrid:
+    case PrimitiveKind::kHybrid:
       primitive_[i] = std::make_unique<FingerHybridControl>(
           goal, p.force < 0 ? config_.explore_force : p.force, c, config_.explore_ramp);
       break;
@@ -463,18 +465,18 @@ void ManipulationController::CheckLostContacts(const SensorFrame& frame) {
   }
 }
 
-void ManipulationController::Fault(int code) {
-  fault_ = code;
-  phase_ = kPhaseEnd;
+void ManipulationController::Fault(TaskFault fault) {
+  fault_ = fault;
+  phase_ = TaskPhase::kEnd;
   FinishMotion();
   regrasp_active_ = false;
   std::fill(replanning_.begin(), replanning_.end(), false);
 }
 
 void ManipulationController::CheckTimeouts(const SensorFrame& frame) {
-  if (phase_ != kPhaseTask && phase_ != kPhaseHold) return;
+  if (phase_ != TaskPhase::kTask && phase_ != TaskPhase::kHold) return;
   if (frame.t - task_t_ > task_timeout_) {
-    Fault(kFaultTask);
+    Fault(TaskFault::kTask);
     return;
   }
   const bool replanning =
@@ -484,7 +486,7 @@ void ManipulationController::CheckTimeouts(const SensorFrame& frame) {
   } else if (replan_since_ < 0) {
     replan_since_ = frame.t;
   } else if (frame.t - replan_since_ > config_.replan_timeout) {
-    Fault(kFaultReplan);
+    Fault(TaskFault::kReplan);
   }
 }
 
@@ -501,7 +503,7 @@ void ManipulationController::StepTask(const SensorFrame& frame) {
     }
   }
   CheckTimeouts(frame);
-  if (waiting || phase_ == kPhaseEnd) return;
+  if (waiting || phase_ == TaskPhase::kEnd) return;
   const TaskSpec& s = config_.tasks[task_index_];
   switch (s.kind) {
     case TaskSpec::Kind::kHold:
@@ -525,13 +527,14 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
   if (!reset_) Reset(frame);
   UpdatePose(frame);
   switch (phase_) {
-    case kPhaseApproach:
-    case kPhaseContact:
-    case kPhaseGrasp:
+    case TaskPhase::kApproach:
+    case TaskPhase::kContact:
+    case TaskPhase::kGrasp:
       StepGrasp(frame);
-      if (phase_ <= kPhaseGrasp && frame.t - phase_t_ > config_.grasp.timeout) Fault(kFaultGrasp);
+      if (phase_ <= TaskPhase::kGrasp && frame.t - phase_t_ > config_.grasp.timeout)
+        Fault(TaskFault::kGrasp);
       break;
-    case kPhaseReleaseRequested: {
+    case TaskPhase::kReleaseRequested: {
       // the hand-over is done once the wait is over and the grip still holds the object
       int touching = 0;
       for (const TactileReading& tac : frame.tactile) touching += tac.in_contact ? 1 : 0;
@@ -544,11 +547,11 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
         local_.SetPosture(frame.q);
         StartTask(frame);
       } else if (waited > config_.grasp.release_timeout) {
-        Fault(kFaultRelease);
+        Fault(TaskFault::kRelease);
       }
       break;
     }
-    case kPhaseEnd:
+    case TaskPhase::kEnd:
       break;
     default:
       StepTask(frame);
@@ -560,7 +563,7 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     const int i = Index(f);
     if (primitive_[i]) assignment[i] = primitive_[i]->Assign(View(frame, f));
   }
-  const bool released = phase_ >= kPhaseHold && has_pose_;
+  const bool released = phase_ >= TaskPhase::kHold && has_pose_;
   const bool paused = std::any_of(replanning_.begin(), replanning_.end(), [](bool b) { return b; });
   ObjectTarget target;
   if (released && object_) {
@@ -579,14 +582,14 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     FingerStatus& st = cmd.finger[i];
     if (!primitive_[i]) continue;
     st.role = primitive_[i]->role();
-    st.primitive =
-        assignment[i].law == FingerLaw::kPosition ? kPrimitivePosition : primitive_[i]->code();
-    if (assignment[i].law == FingerLaw::kPosition) st.role = FingerRole::kFree;
+    st.primitive = Code(assignment[i].law == PrimitiveKind::kPosition ? PrimitiveKind::kPosition
+                                                                      : primitive_[i]->kind());
+    if (assignment[i].law == PrimitiveKind::kPosition) st.role = FingerRole::kFree;
     st.force_desired = last_.finger[i].force_desired;
   }
-  cmd.task_phase = paused && phase_ >= kPhaseHold ? kPhaseReplan : phase_;
-  cmd.task_state = regrasp_state();
-  cmd.release_object = phase_ >= kPhaseReleaseRequested;
+  cmd.task_phase = Code(paused && phase_ >= TaskPhase::kHold ? TaskPhase::kReplan : phase_);
+  cmd.task_state = Code(regrasp_state());
+  cmd.release_object = phase_ >= TaskPhase::kReleaseRequested;
   if (object_) {
     Vec3 r, p;
     object_->Desired(&r, &p);
@@ -599,22 +602,22 @@ ControlCommand ManipulationController::Step(const SensorFrame& frame) {
     cmd.motion_translation = motion_base_translation_;
   }
   cmd.motion_id = motion_id_;
-  cmd.fault = fault_;
-  cmd.pending = phase_ != kPhaseEnd;
+  cmd.fault = Code(fault_);
+  cmd.pending = phase_ != TaskPhase::kEnd;
   cmd.target_valid = target.active;
   cmd.target = target.target;
   return cmd;
 }
 
 std::string ManipulationController::Describe() const {
-  std::string s(PhaseName(phase_));
-  if (fault_ != kFaultNone) s += std::string(" (") + std::string(FaultName(fault_)) + ")";
-  if (phase_ == kPhaseTask || phase_ == kPhaseHold) {
+  std::string s(ToString(phase_));
+  if (fault_ != TaskFault::kNone) s += std::string(" (") + std::string(ToString(fault_)) + ")";
+  if (phase_ == TaskPhase::kTask || phase_ == TaskPhase::kHold) {
     const TaskSpec& t = config_.tasks[task_index_];
     if (!t.name.empty()) s += ": " + t.name;
     if (regrasp_active_)
-      s += " [S" + std::to_string(regrasp_.state()) + ", " + std::string(regrasp_.action().name) +
-           "]";
+      s += " [" + std::string(ToString(regrasp_.state())) + ", " +
+           std::string(regrasp_.action().name) + "]";
   }
   for (int i = 0; i < kNumFingers; ++i)
     if (replanning_[i]) s += std::string(" (") + kFingerLetter[i] + " re-approaching)";

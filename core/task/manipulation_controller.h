@@ -3,7 +3,7 @@
 //
 //   approach (finger position control to a pre-point, then towards the set contact point)
 //   -> contact (each finger switches to composite control on its first touch)
-//   -> grasp (all in composite control) -> stable grasp: release requested (kPhaseRelease...)
+//   -> grasp (all in composite control) -> stable grasp: release requested
 //   -> hold the object at the set pose -> tasks, in order -> end (holding)
 //
 // Tasks: hold, manipulate (the object-centred composite action: a desired object motion with a
@@ -109,12 +109,14 @@ class ManipulationController final : public Controller {
 
   void Reset(const SensorFrame& first) override;
   ControlCommand Step(const SensorFrame& frame) override;
-  bool Done() const override { return phase_ == kPhaseEnd; }
+  bool Done() const override { return phase_ == TaskPhase::kEnd; }
   std::string Describe() const override;
 
-  int phase() const { return phase_; }
-  int fault() const { return fault_; }
-  int regrasp_state() const { return regrasp_active_ ? regrasp_.state() : kStateNone; }
+  TaskPhase phase() const { return phase_; }
+  TaskFault fault() const { return fault_; }
+  RegraspState regrasp_state() const {
+    return regrasp_active_ ? regrasp_.state() : RegraspState::kNone;
+  }
   const RegraspPlanner& regrasp() const { return regrasp_; }
   const Pose& filtered_pose() const { return pose_; }
   // the gait of the running (or last) regrasp task
@@ -144,7 +146,7 @@ class ManipulationController final : public Controller {
   void FinishMotion();
   void NextTask(const SensorFrame& frame);
   // a phase ran past its timeout: stop and hold
-  void Fault(int code);
+  void Fault(TaskFault fault);
   // the timeouts of the current phase, task and replan episode
   void CheckTimeouts(const SensorFrame& frame);
 
@@ -152,7 +154,7 @@ class ManipulationController final : public Controller {
   ManipulationConfig config_;
   const HandModel* model_;  // local_'s copy
 
-  int phase_ = kPhaseIdle;
+  TaskPhase phase_ = TaskPhase::kIdle;
   double phase_t_ = 0.0, task_t_ = 0.0, action_t_ = 0.0, stable_since_ = -1.0, settle_since_ = -1.0;
   size_t task_index_ = 0;
   std::array<std::unique_ptr<FingerPrimitive>, kNumFingers> primitive_;
@@ -169,7 +171,7 @@ class ManipulationController final : public Controller {
   Pose reference_ = Pose::Identity();  // the set pose the object is held at
   Vec3 motion_base_rotation_ = Vec3::Zero(), motion_base_translation_ = Vec3::Zero();
   int motion_id_ = 0;  // counts task starts (ControlCommand::motion_id)
-  int fault_ = kFaultNone;
+  TaskFault fault_ = TaskFault::kNone;
   double task_timeout_ = 0.0;   // the current task's
   double replan_since_ = -1.0;  // the current auto-replan episode's start
   // vision

@@ -7,35 +7,17 @@ namespace {
 
 constexpr std::array<std::string_view, 9> kPhaseNames = {
     "idle", "approach", "contact", "grasp", "release requested", "hold", "task", "end", "replan"};
-constexpr std::array<std::string_view, 4> kPrimitiveNames = {"none", "position", "composite",
-                                                             "hybrid"};
+constexpr std::array<std::string_view, 6> kStateNames = {"none", "S1", "S2", "S3", "S4", "S5"};
 constexpr std::array<std::string_view, 5> kFaultNames = {"none", "grasp timeout", "release timeout",
                                                          "task timeout", "auto-replan timeout"};
 
 }  // namespace
 
-std::string_view FaultName(int fault) {
-  return fault >= 0 && fault < static_cast<int>(kFaultNames.size()) ? kFaultNames[fault] : "?";
-}
-
-std::string_view PhaseName(int phase) {
-  return phase >= 0 && phase < static_cast<int>(kPhaseNames.size()) ? kPhaseNames[phase] : "?";
-}
-
-std::string_view PrimitiveName(int primitive) {
-  return primitive >= 0 && primitive < static_cast<int>(kPrimitiveNames.size())
-             ? kPrimitiveNames[primitive]
-             : "?";
-}
-
-bool PrimitiveFromName(std::string_view name, int* out) {
-  for (size_t i = 0; i < kPrimitiveNames.size(); ++i) {
-    if (kPrimitiveNames[i] == name) {
-      *out = static_cast<int>(i);
-      return true;
-    }
-  }
-  return false;
-}
+std::string_view ToString(TaskPhase p) { return NameOfCode(kPhaseNames, Code(p)); }
+std::string_view ToString(RegraspState s) { return NameOfCode(kStateNames, Code(s)); }
+std::string_view ToString(TaskFault f) { return NameOfCode(kFaultNames, Code(f)); }
+std::string_view PhaseName(int code) { return NameOfCode(kPhaseNames, code); }
+std::string_view StateName(int code) { return NameOfCode(kStateNames, code); }
+std::string_view FaultName(int code) { return NameOfCode(kFaultNames, code); }
 
 }  // namespace inhand

@@ -40,7 +40,7 @@ FingerAssignment FingerPositionControl::Assign(const FingerView& v) {
                          : (v.tip - goal_).norm() <= convergence_.position_tolerance,
         v.t);
   FingerAssignment a;
-  a.law = FingerLaw::kPosition;
+  a.law = PrimitiveKind::kPosition;
   a.goal = goal_;
   return a;
 }
@@ -69,12 +69,12 @@ FingerAssignment FingerCompositeControl::Assign(const FingerView& v) {
   FingerAssignment a;
   if (!touched_) {
     Track(false, v.t);
-    a.law = FingerLaw::kPosition;
+    a.law = PrimitiveKind::kPosition;
     a.goal = point_;
     return a;
   }
   Track(ForceSettled(v), v.t);
-  a.law = FingerLaw::kComposite;
+  a.law = PrimitiveKind::kComposite;
   a.force = force_;
   a.manipulating = manipulating_;
   return a;
@@ -118,7 +118,7 @@ FingerAssignment FingerHybridControl::Assign(const FingerView& v) {
   if (!v.direction.isZero()) d -= v.direction * v.direction.dot(d);
   Track(settled && d.norm() <= convergence_.position_tolerance, v.t);
   FingerAssignment a;
-  a.law = FingerLaw::kHybrid;
+  a.law = PrimitiveKind::kHybrid;
   a.goal = goal_;
   a.force = f_set;
   return a;

@@ -1,5 +1,5 @@
 // DMPL, the dexterous manipulation primitives library (paper §III.A), as one family with a
-// common interface: every primitive has a code (core/task/phases.h), a role for the fingers it
+// common interface: every primitive has a kind (PrimitiveKind), a role for the fingers it
 // drives and an event that says it has converged; the task layer (PTask, CTask, the regrasp
 // planner) only ever starts primitives and waits for their events.
 //
@@ -18,7 +18,6 @@
 #include <string>
 
 #include "core/control/local_controller.h"
-#include "core/task/phases.h"
 
 namespace inhand {
 
@@ -44,7 +43,7 @@ struct ConvergenceConfig {
 class Primitive {
  public:
   virtual ~Primitive() = default;
-  virtual int code() const = 0;
+  virtual PrimitiveKind kind() const = 0;
   virtual std::string Describe() const = 0;
 };
 
@@ -72,7 +71,7 @@ class FingerPositionControl final : public FingerPrimitive {
   // stop_on_contact: converge at the first touch (approach) instead of at the goal
   FingerPositionControl(const Vec3& goal, bool stop_on_contact, const ConvergenceConfig& c)
       : FingerPrimitive(c), goal_(goal), stop_on_contact_(stop_on_contact) {}
-  int code() const override { return kPrimitivePosition; }
+  PrimitiveKind kind() const override { return PrimitiveKind::kPosition; }
   std::string Describe() const override;
   FingerRole role() const override { return FingerRole::kFree; }
   FingerAssignment Assign(const FingerView& v) override;
@@ -90,7 +89,7 @@ class FingerCompositeControl final : public FingerPrimitive {
       : FingerPrimitive(c), force_(force), manipulating_(manipulating) {}
   FingerCompositeControl(const Vec3& point, const Vec3& approach, double overshoot, double force,
                          bool manipulating, const ConvergenceConfig& c);
-  int code() const override { return kPrimitiveComposite; }
+  PrimitiveKind kind() const override { return PrimitiveKind::kComposite; }
   std::string Describe() const override;
   FingerRole role() const override { return FingerRole::kGrip; }
   FingerAssignment Assign(const FingerView& v) override;
@@ -111,7 +110,7 @@ class FingerHybridControl final : public FingerPrimitive {
   // channel does not step back from the grip force and lose the contact [s]
   FingerHybridControl(const Vec3& goal, double force, const ConvergenceConfig& c, double ramp = 0.0)
       : FingerPrimitive(c), goal_(goal), force_(force), ramp_(ramp) {}
-  int code() const override { return kPrimitiveHybrid; }
+  PrimitiveKind kind() const override { return PrimitiveKind::kHybrid; }
   std::string Describe() const override;
   FingerRole role() const override { return FingerRole::kExplore; }
   FingerAssignment Assign(const FingerView& v) override;
@@ -136,7 +135,7 @@ class ObjectCompositeManipulation final : public Primitive {
  public:
   ObjectCompositeManipulation(ObjectMotionProfile profile, std::set<Finger> fingers)
       : profile_(std::move(profile)), fingers_(std::move(fingers)) {}
-  int code() const override { return kPrimitiveComposite; }
+  PrimitiveKind kind() const override { return PrimitiveKind::kComposite; }
   std::string Describe() const override;
   // O0: the pose the motion is relative to
   void Start(const Pose& O0, double t);

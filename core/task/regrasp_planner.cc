@@ -3,8 +3,8 @@
 namespace inhand {
 namespace {
 
-RegraspAction Make(int id, std::string_view name, ActionKind kind, int entry, int output,
-                   Finger explorer) {
+RegraspAction Make(int id, std::string_view name, ActionKind kind, RegraspState entry,
+                   RegraspState output, Finger explorer) {
   RegraspAction a;
   a.id = id;
   a.name = name;
@@ -25,34 +25,35 @@ RegraspAction Make(int id, std::string_view name, ActionKind kind, int entry, in
 
 const std::array<RegraspAction, 13>& RegraspActions() {
   using enum ActionKind;
+  using enum RegraspState;
   constexpr Finger T = Finger::kThumb, F = Finger::kFore, M = Finger::kMiddle, R = Finger::kRing;
   static const std::array<RegraspAction, 13> table = {
-      Make(1, "A1 TFMR Rotate", kRotate, kStateS1, kStateS1, T),
-      Make(2, "A2 TFM Rotate", kRotate, kStateS2, kStateS2, R),
-      Make(3, "A3 R Grip", kGrip, kStateS2, kStateS1, R),
-      Make(4, "A4 R Exploration", kExplore, kStateS1, kStateS2, R),
-      Make(5, "A5 TFR Rotate", kRotate, kStateS3, kStateS3, M),
-      Make(6, "A6 M Grip", kGrip, kStateS3, kStateS1, M),
-      Make(7, "A7 M Exploration", kExplore, kStateS1, kStateS3, M),
-      Make(8, "A8 TMR Rotate", kRotate, kStateS4, kStateS4, F),
-      Make(9, "A9 F Grip", kGrip, kStateS4, kStateS1, F),
-      Make(10, "A10 F Exploration", kExplore, kStateS1, kStateS4, F),
-      Make(11, "A11 FMR Rotate", kRotate, kStateS5, kStateS5, T),
-      Make(12, "A12 T Grip", kGrip, kStateS5, kStateS1, T),
-      Make(13, "A13 T Exploration", kExplore, kStateS1, kStateS5, T),
+      Make(1, "A1 TFMR Rotate", kRotate, kS1, kS1, T),
+      Make(2, "A2 TFM Rotate", kRotate, kS2, kS2, R),
+      Make(3, "A3 R Grip", kGrip, kS2, kS1, R),
+      Make(4, "A4 R Exploration", kExplore, kS1, kS2, R),
+      Make(5, "A5 TFR Rotate", kRotate, kS3, kS3, M),
+      Make(6, "A6 M Grip", kGrip, kS3, kS1, M),
+      Make(7, "A7 M Exploration", kExplore, kS1, kS3, M),
+      Make(8, "A8 TMR Rotate", kRotate, kS4, kS4, F),
+      Make(9, "A9 F Grip", kGrip, kS4, kS1, F),
+      Make(10, "A10 F Exploration", kExplore, kS1, kS4, F),
+      Make(11, "A11 FMR Rotate", kRotate, kS5, kS5, T),
+      Make(12, "A12 T Grip", kGrip, kS5, kS1, T),
+      Make(13, "A13 T Exploration", kExplore, kS1, kS5, T),
   };
   return table;
 }
 
-int ExplorerOf(int state) {
+int ExplorerOf(RegraspState state) {
   switch (state) {
-    case kStateS2:
+    case RegraspState::kS2:
       return Index(Finger::kRing);
-    case kStateS3:
+    case RegraspState::kS3:
       return Index(Finger::kMiddle);
-    case kStateS4:
+    case RegraspState::kS4:
       return Index(Finger::kFore);
-    case kStateS5:
+    case RegraspState::kS5:
       return Index(Finger::kThumb);
     default:
       return -1;
@@ -72,8 +73,8 @@ void RegraspPlanner::Start() {
     plan_.insert(plan_.end(), s.begin(), s.end());
   }
   step_ = 0;
-  state_ = kStateS1;
-  visited_ = {kStateS1};
+  state_ = RegraspState::kS1;
+  visited_ = {RegraspState::kS1};
   done_ = plan_.empty();
 }
 

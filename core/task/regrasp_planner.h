@@ -27,7 +27,7 @@ struct RegraspAction {
   int id = 0;             // 1..13 (A1..A13)
   std::string_view name;  // "A4 R Exploration"
   ActionKind kind = ActionKind::kRotate;
-  int entry = kStateS1, output = kStateS1;
+  RegraspState entry = RegraspState::kS1, output = RegraspState::kS1;
   int explorer = -1;  // finger index exploring during / switched by the action; -1: none
   std::array<bool, kNumFingers> rotating{};  // fingers that move the object
   std::array<FIstate, kNumFingers> during{};
@@ -36,7 +36,7 @@ struct RegraspAction {
 // the paper's action table, A1..A13 (index id - 1)
 const std::array<RegraspAction, 13>& RegraspActions();
 // the exploring finger of a state (S2: R, S3: M, S4: F, S5: T), -1 for S1
-int ExplorerOf(int state);
+int ExplorerOf(RegraspState state);
 
 struct RegraspEvents {
   bool explorer_settled = false;  // the explorer touches with its small force
@@ -63,19 +63,19 @@ class RegraspPlanner {
   bool Update(const RegraspEvents& e);
 
   bool done() const { return done_; }
-  int state() const { return state_; }
+  RegraspState state() const { return state_; }
   const RegraspAction& action() const { return RegraspActions()[plan_[step_] - 1]; }
   // the states visited so far, S1 first (Fig. 10's sequence)
-  const std::vector<int>& visited() const { return visited_; }
+  const std::vector<RegraspState>& visited() const { return visited_; }
   // the action ids of one full plan, in order
   const std::vector<int>& plan() const { return plan_; }
 
  private:
   RegraspConfig config_;
   std::vector<int> plan_;
-  std::vector<int> visited_;
+  std::vector<RegraspState> visited_;
   size_t step_ = 0;
-  int state_ = kStateS1;
+  RegraspState state_ = RegraspState::kS1;
   bool done_ = false;
 };
 

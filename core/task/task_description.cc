@@ -6,19 +6,19 @@ namespace {
 constexpr std::array<std::string_view, 7> kTransitionNames = {
     "none", "contact", "lost_contact", "reached", "force_settled", "motion_done", "time"};
 
-bool Allowed(int primitive, Transition t) {
+bool Allowed(PrimitiveKind primitive, Transition t) {
   switch (t) {
     case Transition::kTime:
     case Transition::kMotionDone:
       return true;
     case Transition::kContact:
-      return primitive == kPrimitivePosition || primitive == kPrimitiveComposite;
+      return primitive == PrimitiveKind::kPosition || primitive == PrimitiveKind::kComposite;
     case Transition::kLostContact:
-      return primitive == kPrimitivePosition || primitive == kPrimitiveHybrid;
+      return primitive == PrimitiveKind::kPosition || primitive == PrimitiveKind::kHybrid;
     case Transition::kReached:
-      return primitive == kPrimitivePosition || primitive == kPrimitiveHybrid;
+      return primitive == PrimitiveKind::kPosition || primitive == PrimitiveKind::kHybrid;
     case Transition::kForceSettled:
-      return primitive == kPrimitiveComposite || primitive == kPrimitiveHybrid;
+      return primitive == PrimitiveKind::kComposite || primitive == PrimitiveKind::kHybrid;
     case Transition::kNone:
       return false;
   }
@@ -44,13 +44,13 @@ bool TransitionFromName(std::string_view name, Transition* out) {
   return false;
 }
 
-FIstate NaturalOutput(int primitive, Transition transition, const FIstate& entry) {
+FIstate NaturalOutput(PrimitiveKind primitive, Transition transition, const FIstate& entry) {
   switch (primitive) {
-    case kPrimitivePosition:
+    case PrimitiveKind::kPosition:
       return {transition == Transition::kContact, FingerRole::kFree};
-    case kPrimitiveComposite:
+    case PrimitiveKind::kComposite:
       return {true, FingerRole::kGrip};
-    case kPrimitiveHybrid:
+    case PrimitiveKind::kHybrid:
       return {transition != Transition::kLostContact, FingerRole::kExplore};
     default:
       return entry;
@@ -79,13 +79,12 @@ std::optional<TaskIssue> Validate(const CTask& task,
       if (p.transition != Transition::kNone && !Allowed(p.primitive, p.transition))
         return TaskIssue{i, k, "until",
                          "transition '" + std::string(TransitionName(p.transition)) +
-                             "' cannot end a '" + std::string(PrimitiveName(p.primitive)) +
-                             "' task"};
+                             "' cannot end a '" + std::string(ToString(p.primitive)) + "' task"};
       if (p.transition == Transition::kTime && !(p.duration > 0))
         return TaskIssue{i, k, "duration", "a 'time' transition needs duration > 0"};
       if (p.transition == Transition::kMotionDone && task.motion.empty())
         return TaskIssue{i, k, "until", "'motion_done' but the task has no object motion"};
-      if (p.primitive == kPrimitiveHybrid && !p.entry.in_contact)
+      if (p.primitive == PrimitiveKind::kHybrid && !p.entry.in_contact)
         return TaskIssue{i, k, "entry", "hybrid control (exploring) must start in contact"};
       const FIstate natural = NaturalOutput(p.primitive, p.transition, p.entry);
       if (!(p.output == natural))

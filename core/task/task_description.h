@@ -42,7 +42,7 @@ bool TransitionFromName(std::string_view name, Transition* out);
 
 struct PTask {
   std::string name;
-  int primitive = kPrimitiveNone;  // kPrimitive* (core/task/phases.h)
+  PrimitiveKind primitive = PrimitiveKind::kNone;
   FIstate entry, output;
   Transition transition = Transition::kNone;
   double duration = 0.0;  // kTime: the time; otherwise a timeout (0: none) [s]
@@ -74,6 +74,6 @@ std::optional<TaskIssue> Validate(const CTask& task,
                                   const std::array<FIstate, kNumFingers>& initial);
 
 // the FIstate a primitive leaves a finger in, given its transition
-FIstate NaturalOutput(int primitive, Transition transition, const FIstate& entry);
+FIstate NaturalOutput(PrimitiveKind primitive, Transition transition, const FIstate& entry);
 
 }  // namespace inhand

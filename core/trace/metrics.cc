@@ -119,7 +119,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
   }
   // how the controller's work stands
   const int phase = phase_ >= 0 ? static_cast<int>(std::lround(r[phase_])) : 0;
-  if (phase != kPhaseEnd) working_phase_ = phase;
+  if (phase != Code(TaskPhase::kEnd)) working_phase_ = phase;
   last_phase_ = phase;
   if (fault_ >= 0 && fault_code_ == 0 && r[fault_] > 0.5) {
     fault_code_ = static_cast<int>(std::lround(r[fault_]));

@@ -30,10 +30,10 @@ void BM_LocalControllerTick(benchmark::State& state) {
   local.Reset(s);
   std::array<FingerAssignment, kNumFingers> a{};
   for (auto& x : a) {
-    x.law = FingerLaw::kComposite;
+    x.law = PrimitiveKind::kComposite;
     x.manipulating = true;
   }
-  a[3].law = FingerLaw::kHybrid;
+  a[3].law = PrimitiveKind::kHybrid;
   a[3].force = 0.1;
   ObjectTarget target;
   target.active = true;

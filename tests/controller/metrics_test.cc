@@ -57,7 +57,7 @@ void Feed(MetricsAccumulator* m, double end, double dt,
     std::map<std::string, double> v = {{"time", t},
                                        {"obj/true/pos/z", 0.055},
                                        {"human/holding", t < 0.5 ? 1.0 : 0.0},
-                                       {"task/phase", kPhaseTask},
+                                       {"task/phase", Code(TaskPhase::kTask)},
                                        {"task/pending", 1.0}};
     for (const char* f : {"T", "F", "M", "R"}) v[std::string("finger/") + f + "/force_true"] = 1;
     if (edit) edit(t, &v);
@@ -74,7 +74,7 @@ std::string Status(const MetricList& m) {
 TEST(Metrics, FinishedTasksAreOk) {
   MetricsAccumulator m(kColumns);
   Feed(&m, 2.0, 0.002, [](double t, auto* v) {
-    if (t > 1.5) (*v)["task/phase"] = kPhaseEnd, (*v)["task/pending"] = 0;
+    if (t > 1.5) (*v)["task/phase"] = Code(TaskPhase::kEnd), (*v)["task/pending"] = 0;
   });
   const MetricList values = m.Values();
   EXPECT_EQ(Status(values), "ok");
@@ -116,7 +116,7 @@ TEST(Metrics, FewerThanTwoPadsForHalfASecondIsADrop) {
   Feed(&brief, 2.0, 0.002, [](double t, auto* v) {
     if (t >= 1.0 && t < 1.4)
       for (const char* f : {"F", "M", "R"}) (*v)[std::string("finger/") + f + "/force_true"] = 0;
-    if (t > 1.9) (*v)["task/phase"] = kPhaseEnd, (*v)["task/pending"] = 0;
+    if (t > 1.9) (*v)["task/phase"] = Code(TaskPhase::kEnd), (*v)["task/pending"] = 0;
   });
   EXPECT_EQ(brief.outcome().status, "ok");
 }
@@ -124,7 +124,8 @@ TEST(Metrics, FewerThanTwoPadsForHalfASecondIsADrop) {
 TEST(Metrics, AFaultIsStuckAndUnfinishedTasksAreStuck) {
   MetricsAccumulator m(kColumns);
   Feed(&m, 2.0, 0.002, [](double t, auto* v) {
-    if (t >= 1.5) (*v)["task/phase"] = kPhaseEnd, (*v)["task/fault"] = kFaultReplan;
+    if (t >= 1.5)
+      (*v)["task/phase"] = Code(TaskPhase::kEnd), (*v)["task/fault"] = Code(TaskFault::kReplan);
   });
   EXPECT_EQ(m.outcome().status, "stuck");
   EXPECT_NEAR(m.outcome().time, 1.5, 1e-9);
@@ -140,8 +141,8 @@ TEST(Metrics, AGraspThatNeverBecomesStableIsNeverReleased) {
   MetricsAccumulator m(kColumns);
   Feed(&m, 2.0, 0.002, [](double t, auto* v) {
     (*v)["human/holding"] = 1.0;
-    (*v)["task/phase"] = t < 1.0 ? kPhaseContact : kPhaseEnd;
-    if (t >= 1.0) (*v)["task/fault"] = kFaultGrasp;
+    (*v)["task/phase"] = t < 1.0 ? Code(TaskPhase::kContact) : Code(TaskPhase::kEnd);
+    if (t >= 1.0) (*v)["task/fault"] = Code(TaskFault::kGrasp);
   });
   EXPECT_EQ(m.outcome().status, "never_released");
   EXPECT_EQ(m.outcome().reason, "grasp timeout in phase 'contact'");
@@ -164,7 +165,7 @@ TEST(Metrics, RotationIsMeasuredAboutTheCommandedAxisPastHalfATurn) {
     // the rotation vector wraps at pi; the metrics must not use it for the axis angle
     const double a = std::remainder(s * 6.9 / 7.0, 2 * M_PI);
     (*v)["obj/true/rel_rot/y"] = a;
-    if (t > 7.9) (*v)["task/phase"] = kPhaseEnd, (*v)["task/pending"] = 0;
+    if (t > 7.9) (*v)["task/phase"] = Code(TaskPhase::kEnd), (*v)["task/pending"] = 0;
   });
   const MetricList v = m.Values();
   EXPECT_EQ(MetricNumber(v, "rotation.commanded_axis.y"), 1.0);

@@ -99,7 +99,7 @@ TEST_F(PrimitiveTest, PositionControlReachesAFreePoint) {
   FingerPositionControl p(goal, false, ConvergenceConfig{});
   EXPECT_GT(Run(&p, &plant, 3.0, nullptr), 0.0);
   EXPECT_LT((plant.tip() - goal).norm(), 0.002);
-  EXPECT_EQ(p.code(), kPrimitivePosition);
+  EXPECT_EQ(p.kind(), PrimitiveKind::kPosition);
   EXPECT_EQ(p.role(), FingerRole::kFree);
 }
 
@@ -155,7 +155,7 @@ TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce)
   v.force_desired = 0.9;  // what the grip asked for last tick
   v.tactile.force = 0.9;
   FingerAssignment a = p.Assign(v);
-  EXPECT_EQ(a.law, FingerLaw::kHybrid);
+  EXPECT_EQ(a.law, PrimitiveKind::kHybrid);
   EXPECT_NEAR(a.force, 0.9, 1e-12);
   EXPECT_NEAR(p.ForceAt(0.2), 0.5, 1e-12);  // smoothstep half way
   EXPECT_NEAR(p.ForceAt(0.4), 0.1, 1e-12);

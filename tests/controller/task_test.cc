@@ -15,6 +15,13 @@ namespace {
 
 RegraspEvents All() { return {true, true, true, true, false}; }
 
+// "S1 S2 S1 ..." (Fig. 10's labels)
+std::string Names(const std::vector<RegraspState>& states) {
+  std::string s;
+  for (RegraspState x : states) s += (s.empty() ? "" : " ") + std::string(ToString(x));
+  return s;
+}
+
 TEST(RegraspPlanner, ActionTableHasThePaperNames) {
   const auto& a = RegraspActions();
   EXPECT_EQ(a[0].name, "A1 TFMR Rotate");
@@ -26,7 +33,9 @@ TEST(RegraspPlanner, ActionTableHasThePaperNames) {
 
 TEST(RegraspPlanner, EveryRoleChangePassesThroughS1) {
   for (const RegraspAction& a : RegraspActions()) {
-    EXPECT_TRUE(a.entry == kStateS1 || a.output == kStateS1 || a.entry == a.output) << a.name;
+    EXPECT_TRUE(a.entry == RegraspState::kS1 || a.output == RegraspState::kS1 ||
+                a.entry == a.output)
+        << a.name;
     // in a state other than S1 exactly its explorer explores
     for (int i = 0; i < kNumFingers; ++i) {
       const bool explores = a.during[i].role == FingerRole::kExplore;
@@ -49,13 +58,13 @@ TEST(RegraspPlanner, OneCycleVisitsTheFig10Sequence) {
     names.push_back(p.action().name);
     ASSERT_TRUE(p.Update(All()));
   }
-  EXPECT_EQ(p.visited(), (std::vector<int>{1, 2, 1, 3, 1, 4, 1, 5, 1}));
+  EXPECT_EQ(Names(p.visited()), "S1 S2 S1 S3 S1 S4 S1 S5 S1");
   EXPECT_EQ(names.front(), "A4 R Exploration");
   EXPECT_EQ(names[1], "A2 TFM Rotate");
   EXPECT_EQ(names[2], "A3 R Grip");
   EXPECT_EQ(names.back(), "A12 T Grip");
   EXPECT_EQ(names.size(), 12u);
-  EXPECT_EQ(p.state(), kStateS1);
+  EXPECT_EQ(p.state(), RegraspState::kS1);
 }
 
 TEST(RegraspPlanner, GuardsWaitForTheirEvents) {
@@ -71,7 +80,7 @@ TEST(RegraspPlanner, GuardsWaitForTheirEvents) {
   EXPECT_EQ(p.action().id, 4);
   EXPECT_FALSE(p.Update({false, false, true, true, false}));  // explorer not settled
   EXPECT_TRUE(p.Update({true, false, false, false, false}));
-  EXPECT_EQ(p.state(), kStateS2);
+  EXPECT_EQ(p.state(), RegraspState::kS2);
   EXPECT_EQ(p.action().id, 2);
   // the rotation needs both the motion and the explorer back at its comfortable contact
   EXPECT_FALSE(p.Update({true, false, false, true, false}));
@@ -79,7 +88,7 @@ TEST(RegraspPlanner, GuardsWaitForTheirEvents) {
   EXPECT_EQ(p.action().id, 3);
   EXPECT_FALSE(p.Update({true, true, false, true, false}));   // grip not settled
   EXPECT_TRUE(p.Update({false, false, false, false, true}));  // the timeout gives up waiting
-  EXPECT_EQ(p.state(), kStateS1);
+  EXPECT_EQ(p.state(), RegraspState::kS1);
   EXPECT_EQ(p.plan().size(), 32u);
 }
 
@@ -95,13 +104,13 @@ TEST(RegraspPlanner, CyclesRepeatTheRoleOrderAndEndInS1) {
     ++steps;
   }
   EXPECT_EQ(steps, 36);
-  std::vector<int> want = {1};
-  for (int c = 0; c < 3; ++c) want.insert(want.end(), {2, 1, 3, 1, 4, 1, 5, 1});
-  EXPECT_EQ(p.visited(), want);
-  EXPECT_EQ(p.state(), kStateS1);
+  std::string want = "S1";
+  for (int c = 0; c < 3; ++c) want += " S2 S1 S3 S1 S4 S1 S5 S1";
+  EXPECT_EQ(Names(p.visited()), want);
+  EXPECT_EQ(p.state(), RegraspState::kS1);
   // done: nothing moves any more
   EXPECT_FALSE(p.Update(All()));
-  EXPECT_EQ(p.visited().size(), want.size());
+  EXPECT_EQ(Names(p.visited()), want);
 }
 
 TEST(RegraspPlanner, ExplorationAndRotationGuardsAndTheirTimeouts) {
@@ -111,9 +120,9 @@ TEST(RegraspPlanner, ExplorationAndRotationGuardsAndTheirTimeouts) {
   RegraspEvents e;
   e.motion_done = e.grip_settled = e.explorer_at_goal = true;  // none is A4's guard
   EXPECT_FALSE(p.Update(e));
-  EXPECT_EQ(p.state(), kStateS1);
+  EXPECT_EQ(p.state(), RegraspState::kS1);
   EXPECT_TRUE(p.Update({false, false, false, false, true}));  // timeout: explores anyway
-  EXPECT_EQ(p.state(), kStateS2);
+  EXPECT_EQ(p.state(), RegraspState::kS2);
   EXPECT_EQ(p.action().id, 2);  // A2 TFM Rotate: T, F, M move the object, R does not
   EXPECT_TRUE(p.action().rotating[0] && p.action().rotating[1] && p.action().rotating[2]);
   EXPECT_FALSE(p.action().rotating[3]);
@@ -121,22 +130,22 @@ TEST(RegraspPlanner, ExplorationAndRotationGuardsAndTheirTimeouts) {
   EXPECT_FALSE(p.Update({true, false, false, false, true}));
   EXPECT_TRUE(p.Update({false, false, false, true, true}));
   EXPECT_EQ(p.action().id, 3);
-  EXPECT_EQ(p.state(), kStateS2);  // still S2 until R grips
+  EXPECT_EQ(p.state(), RegraspState::kS2);  // still S2 until R grips
 }
 
 TEST(RegraspPlanner, ExplorerOfEachState) {
-  EXPECT_EQ(ExplorerOf(kStateS1), -1);
-  EXPECT_EQ(ExplorerOf(kStateS2), Index(Finger::kRing));
-  EXPECT_EQ(ExplorerOf(kStateS3), Index(Finger::kMiddle));
-  EXPECT_EQ(ExplorerOf(kStateS4), Index(Finger::kFore));
-  EXPECT_EQ(ExplorerOf(kStateS5), Index(Finger::kThumb));
+  EXPECT_EQ(ExplorerOf(RegraspState::kS1), -1);
+  EXPECT_EQ(ExplorerOf(RegraspState::kS2), Index(Finger::kRing));
+  EXPECT_EQ(ExplorerOf(RegraspState::kS3), Index(Finger::kMiddle));
+  EXPECT_EQ(ExplorerOf(RegraspState::kS4), Index(Finger::kFore));
+  EXPECT_EQ(ExplorerOf(RegraspState::kS5), Index(Finger::kThumb));
   for (const RegraspAction& a : RegraspActions()) {
     if (a.kind == ActionKind::kExplore) EXPECT_EQ(a.explorer, ExplorerOf(a.output)) << a.name;
     if (a.kind == ActionKind::kGrip) EXPECT_EQ(a.explorer, ExplorerOf(a.entry)) << a.name;
   }
 }
 
-PTask Task(int primitive, Transition until, FIstate entry) {
+PTask Task(PrimitiveKind primitive, Transition until, FIstate entry) {
   PTask p;
   p.primitive = primitive;
   p.transition = until;
@@ -151,20 +160,46 @@ std::array<FIstate, kNumFingers> Gripping() {
   return s;
 }
 
+// the trace carries codes; their names come from one table per vocabulary, and a code read
+// back from a trace names the same value
+TEST(Vocabulary, CodesAndNamesAgree) {
+  EXPECT_EQ(ToString(TaskPhase::kReleaseRequested), "release requested");
+  EXPECT_EQ(ToString(TaskPhase::kReplan), "replan");
+  EXPECT_EQ(ToString(RegraspState::kS5), "S5");
+  EXPECT_EQ(ToString(TaskFault::kReplan), "auto-replan timeout");
+  EXPECT_EQ(ToString(PrimitiveKind::kHybrid), "hybrid");
+  for (int c = 0; c <= Code(TaskPhase::kReplan); ++c)
+    EXPECT_EQ(PhaseName(c), ToString(static_cast<TaskPhase>(c)));
+  for (int c = 0; c <= Code(RegraspState::kS5); ++c)
+    EXPECT_EQ(StateName(c), ToString(static_cast<RegraspState>(c)));
+  for (int c = 0; c <= Code(TaskFault::kReplan); ++c)
+    EXPECT_EQ(FaultName(c), ToString(static_cast<TaskFault>(c)));
+  for (int c = 0; c <= Code(PrimitiveKind::kHybrid); ++c) {
+    PrimitiveKind k;
+    ASSERT_TRUE(PrimitiveFromName(PrimitiveName(c), &k));
+    EXPECT_EQ(k, static_cast<PrimitiveKind>(c));
+  }
+  EXPECT_EQ(PhaseName(9), "?");
+  EXPECT_EQ(StateName(-1), "?");
+  EXPECT_EQ(PrimitiveName(4), "?");
+  PrimitiveKind k;
+  EXPECT_FALSE(PrimitiveFromName("hold", &k));
+}
+
 TEST(TaskDescription, AcceptsAnExploreAndRegripSequence) {
   CTask t;
   t.motion = {{Vec3(0.17, 0, 0), Vec3::Zero(), 1.0}};
   const FIstate grip{true, FingerRole::kGrip}, explore{true, FingerRole::kExplore};
-  t.fingers[3] = {Task(kPrimitiveHybrid, Transition::kReached, grip),
-                  Task(kPrimitiveComposite, Transition::kForceSettled, explore)};
-  t.fingers[0] = {Task(kPrimitiveComposite, Transition::kMotionDone, grip)};
+  t.fingers[3] = {Task(PrimitiveKind::kHybrid, Transition::kReached, grip),
+                  Task(PrimitiveKind::kComposite, Transition::kForceSettled, explore)};
+  t.fingers[0] = {Task(PrimitiveKind::kComposite, Transition::kMotionDone, grip)};
   EXPECT_FALSE(Validate(t, Gripping()).has_value());
 }
 
 TEST(TaskDescription, RejectsAnUnreachableEntryState) {
   CTask t;
   const FIstate free{false, FingerRole::kFree};
-  t.fingers[1] = {Task(kPrimitivePosition, Transition::kReached, free)};
+  t.fingers[1] = {Task(PrimitiveKind::kPosition, Transition::kReached, free)};
   const auto issue = Validate(t, Gripping());
   ASSERT_TRUE(issue.has_value());
   EXPECT_EQ(issue->finger, 1);
@@ -177,8 +212,8 @@ TEST(TaskDescription, RejectsAMissingTransition) {
   CTask t;
   const FIstate grip{true, FingerRole::kGrip};
   t.fingers[2] = {
-      Task(kPrimitiveHybrid, Transition::kNone, grip),
-      Task(kPrimitiveComposite, Transition::kForceSettled, {true, FingerRole::kExplore})};
+      Task(PrimitiveKind::kHybrid, Transition::kNone, grip),
+      Task(PrimitiveKind::kComposite, Transition::kForceSettled, {true, FingerRole::kExplore})};
   const auto issue = Validate(t, Gripping());
   ASSERT_TRUE(issue.has_value());
   EXPECT_EQ(issue->key, "until");
@@ -188,15 +223,15 @@ TEST(TaskDescription, RejectsAMissingTransition) {
 TEST(TaskDescription, RejectsMeaninglessTransitionsAndOutputs) {
   CTask t;
   const FIstate grip{true, FingerRole::kGrip};
-  t.fingers[0] = {Task(kPrimitiveComposite, Transition::kReached, grip)};
+  t.fingers[0] = {Task(PrimitiveKind::kComposite, Transition::kReached, grip)};
   EXPECT_EQ(Validate(t, Gripping())->key, "until");
-  t.fingers[0] = {Task(kPrimitiveComposite, Transition::kMotionDone, grip)};
+  t.fingers[0] = {Task(PrimitiveKind::kComposite, Transition::kMotionDone, grip)};
   EXPECT_EQ(Validate(t, Gripping())->key, "until");  // no motion in this task
-  PTask bad = Task(kPrimitiveHybrid, Transition::kReached, grip);
+  PTask bad = Task(PrimitiveKind::kHybrid, Transition::kReached, grip);
   bad.output = {true, FingerRole::kGrip};
   t.fingers[0] = {bad};
   EXPECT_EQ(Validate(t, Gripping())->key, "output");
-  t.fingers[0] = {Task(kPrimitivePosition, Transition::kTime, grip)};
+  t.fingers[0] = {Task(PrimitiveKind::kPosition, Transition::kTime, grip)};
   EXPECT_EQ(Validate(t, Gripping())->key, "duration");
 }
 
@@ -205,15 +240,15 @@ TEST(TaskDescription, RejectsExploringOutOfContactAndBadMotion) {
   const FIstate free{false, FingerRole::kFree};
   std::array<FIstate, kNumFingers> initial = Gripping();
   initial[3] = free;
-  t.fingers[3] = {Task(kPrimitiveHybrid, Transition::kReached, free)};
+  t.fingers[3] = {Task(PrimitiveKind::kHybrid, Transition::kReached, free)};
   auto issue = Validate(t, initial);
   ASSERT_TRUE(issue.has_value());
   EXPECT_EQ(issue->finger, 3);
   EXPECT_EQ(issue->key, "entry");
   EXPECT_NE(issue->message.find("must start in contact"), std::string::npos);
   // approach first (position control until contact), then explore: fine
-  t.fingers[3] = {Task(kPrimitivePosition, Transition::kContact, free),
-                  Task(kPrimitiveHybrid, Transition::kReached, {true, FingerRole::kFree})};
+  t.fingers[3] = {Task(PrimitiveKind::kPosition, Transition::kContact, free),
+                  Task(PrimitiveKind::kHybrid, Transition::kReached, {true, FingerRole::kFree})};
   EXPECT_FALSE(Validate(t, initial).has_value());
   CTask m;
   m.motion = {{Vec3(0.1, 0, 0), Vec3::Zero(), 0.0}};

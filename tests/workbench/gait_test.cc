@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/task/phases.h"
 #include "core/trace/trace_diff.h"
 #include "core/trace/trace_table.h"
 #include "tests/workbench/gait_measure.h"
@@ -129,23 +130,27 @@ TEST(GaitAcceptance, StatechartFromTheHandoverToTheEnd) {
   const auto& holding = t.Column("human/holding");
   const auto& motion = t.Column("task/motion_active");
   const auto& state = t.Column("task/state");
-  std::vector<long> phases;
+  std::vector<std::string_view> phases;
   bool held_in_approach = false, released_after_request = false;
   bool small_scale = false;
   for (size_t i = 0; i < t.rows(); ++i) {
-    const long p = std::lround(phase[i]);
-    if (phases.empty() || phases.back() != p) phases.push_back(p);
-    if (p == 1 && holding[i] > 0.5) held_in_approach = true;
-    if (p >= 4 && holding[i] < 0.5 && !released_after_request) released_after_request = true;
-    EXPECT_FALSE(p < 4 && holding[i] < 0.5) << "the human let go before the grasp was stable";
+    const int p = static_cast<int>(std::lround(phase[i]));
+    if (phases.empty() || phases.back() != PhaseName(p)) phases.push_back(PhaseName(p));
+    const bool requested = p >= Code(TaskPhase::kReleaseRequested);
+    if (p == Code(TaskPhase::kApproach) && holding[i] > 0.5) held_in_approach = true;
+    if (requested && holding[i] < 0.5 && !released_after_request) released_after_request = true;
+    EXPECT_FALSE(!requested && holding[i] < 0.5) << "the human let go before the grasp was stable";
     // the small-scale task: motion tracked outside the regrasp FSM
-    if (p == 6 && motion[i] > 0.5 && std::lround(state[i]) == 0) small_scale = true;
+    if (p == Code(TaskPhase::kTask) && motion[i] > 0.5 &&
+        StateName(static_cast<int>(std::lround(state[i]))) == ToString(RegraspState::kNone))
+      small_scale = true;
   }
   EXPECT_TRUE(held_in_approach);
   EXPECT_TRUE(released_after_request);
   EXPECT_TRUE(small_scale);
   // approach, contact, grasp, release requested, hold, tasks, the last hold, end
-  EXPECT_EQ(phases, (std::vector<long>{1, 2, 3, 4, 5, 6, 5, 7}));
+  EXPECT_THAT(phases, ::testing::ElementsAre("approach", "contact", "grasp", "release requested",
+                                             "hold", "task", "hold", "end"));
 }
 
 // Contingency: an impulse knocks F off; auto-replan re-approaches it while the others hold, its
@@ -167,7 +172,7 @@ TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
   for (size_t i = 0; i < t.rows(); ++i) {
     if (time[i] < kKnock) continue;
     if (lost < 0 && f_true[i] < 1e-3) lost = time[i];
-    if (std::lround(phase[i]) == 8) {
+    if (std::lround(phase[i]) == Code(TaskPhase::kReplan)) {
       if (replan_start < 0) replan_start = time[i];
       replan_end = time[i];
     }
