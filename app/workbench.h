@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "core/common/controller.h"
 #include "core/scenario/scenario.h"
 #include "core/sim/world.h"
-#include "core/task/controller.h"
 #include "core/trace/metrics.h"
 
 namespace inhand::app {

@@ -5,15 +5,23 @@
 #   - under core/, only core/sim/ includes MuJoCo; nothing under core/ includes GL, EGL, GLFW,
 #     OpenCV or cairo; yaml-cpp only in core/scenario/;
 #   - the controller side (core/common, core/model, core/control, core/task, core/trace) never
-#     includes core/scenario, core/sim, render/ or app/.
+#     includes core/scenario, core/sim, render/ or app/;
+#   - inside it the layers only look down: core/common includes no other layer, core/model only
+#     core/common, core/control never core/task (the task layer drives the local controller,
+#     not the other way round).
 set -u
 src="${1:?usage: check_boundaries.sh SOURCE_DIR [--self-test]}"
 if [ "${2:-}" = "--self-test" ]; then
-  # the check itself can fail: a planted MuJoCo include in the controller must be reported
+  # the check itself can fail: a planted MuJoCo include in the controller, or an upward include
+  # from the local controller into the task layer, must be reported
   tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-  cp -r "$src/core" "$tmp/"
-  echo '#include <mujoco/mujoco.h>' >>"$tmp/core/control/pose_estimator.h"
-  if "$0" "$tmp" 2>/dev/null; then echo "self-test: a planted violation passed" >&2; exit 1; fi
+  for plant in '#include <mujoco/mujoco.h>' '#include "core/task/primitives.h"'; do
+    rm -rf "$tmp/core"; cp -r "$src/core" "$tmp/"
+    echo "$plant" >>"$tmp/core/control/pose_estimator.h"
+    if "$0" "$tmp" 2>/dev/null; then
+      echo "self-test: a planted violation passed: $plant" >&2; exit 1
+    fi
+  done
   echo "boundaries self-test: ok"; exit 0
 fi
 cd "$src" || exit 2
@@ -33,5 +41,11 @@ report "yaml-cpp outside core/scenario" \
 report "the controller side includes the scenario, simulation, render or app layer" \
   "$(grep -rnE "$inc"'(core/scenario/|core/sim/|render/|app/)' \
      core/common core/model core/control core/task core/trace)"
+report "core/common includes another layer" \
+  "$(grep -rnE "$inc"'core/(model|control|task|trace)/' core/common)"
+report "core/model includes a layer above it" \
+  "$(grep -rnE "$inc"'core/(control|task|trace)/' core/model)"
+report "core/control includes the task layer above it" \
+  "$(grep -rnE "$inc"'core/task/' core/control)"
 [ $status -eq 0 ] && echo "boundaries: ok"
 exit $status

@@ -49,4 +49,11 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
   return out;
 }
 
+FingerJoints FingerIk::DlsStep(Finger f, const FingerJoints& q, const Vec3& dx) const {
+  const TipJacobian J = model_->Jacobian(f, q);
+  const Eigen::Matrix3d a =
+      J * J.transpose() + config_.damping * config_.damping * Eigen::Matrix3d::Identity();
+  return J.transpose() * a.ldlt().solve(dx);
+}
+
 }  // namespace inhand

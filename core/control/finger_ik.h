@@ -32,6 +32,9 @@ class FingerIk {
   // @pre seed within limits (it is clamped otherwise)
   IkResult Solve(Finger f, const Vec3& target, const FingerJoints& seed,
                  const FingerJoints& posture) const;
+  // one damped-least-squares step: the joint motion that moves the tip by `dx` to first order
+  // at posture q, J^T (J J^T + damping^2 I)^-1 dx; no limits, no null-space pull
+  FingerJoints DlsStep(Finger f, const FingerJoints& q, const Vec3& dx) const;
 
   const IkConfig& config() const { return config_; }
 

@@ -1,6 +1,6 @@
 #include "core/scenario/controller_yaml.h"
 
-#include "core/control/joint_grasp.h"
+#include "core/task/joint_grasp.h"
 #include "core/task/manipulation_controller.h"
 
 namespace inhand::scenario {

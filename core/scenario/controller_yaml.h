@@ -4,9 +4,9 @@
 
 #include <memory>
 
+#include "core/common/controller.h"
 #include "core/model/hand_model.h"
 #include "core/scenario/reader.h"
-#include "core/task/controller.h"
 
 namespace inhand::scenario {
 

@@ -29,8 +29,8 @@
 #include <set>
 #include <vector>
 
+#include "core/common/controller.h"
 #include "core/control/local_controller.h"
-#include "core/task/controller.h"
 #include "core/task/gait_plan.h"
 #include "core/task/primitives.h"
 #include "core/task/regrasp_planner.h"

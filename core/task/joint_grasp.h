@@ -1,7 +1,7 @@
 // JointGrasp: the simplest grasp that works on an unknown object. Each finger closes in joint
 // space from where it starts towards a closing posture until its fingertip touches; then an
 // integral law on the sensed normal force pushes the fingertip towards the centroid of the
-// sensed contact points (mapped to the joints through the tip Jacobian, damped least squares)
+// sensed contact points (mapped to the joints by FingerIk's damped-least-squares step)
 // until the force is the desired grip force. No object motion, no planning: the baseline the
 // full local manipulation controller is measured against, and the grasp of the hold scenarios.
 // Once the grasp is stable the posture is held (stiffness through the joint servos).
@@ -13,8 +13,9 @@
 
 #include <array>
 
+#include "core/common/controller.h"
+#include "core/control/finger_ik.h"
 #include "core/model/hand_model.h"
-#include "core/task/controller.h"
 
 namespace inhand {
 
@@ -31,6 +32,8 @@ struct JointGraspConfig {
 class JointGrasp final : public Controller {
  public:
   JointGrasp(const JointGraspConfig& config, const HandModel& model);
+  JointGrasp(const JointGrasp&) = delete;  // ik_ points at model_
+  JointGrasp& operator=(const JointGrasp&) = delete;
   void Reset(const SensorFrame& first) override;
   ControlCommand Step(const SensorFrame& frame) override;
   std::string Describe() const override;
@@ -41,6 +44,7 @@ class JointGrasp final : public Controller {
  private:
   JointGraspConfig config_;
   HandModel model_;
+  FingerIk ik_;  // its damped-least-squares step, at config_.damping
   JointVector q_des_ = JointVector::Zero();
   std::array<bool, kNumFingers> touched_{};
   double last_t_ = 0.0, stable_since_ = -1.0;

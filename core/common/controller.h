@@ -1,6 +1,8 @@
 // The one interface the simulation loop sees of any controller: a SensorFrame in, a
-// ControlCommand out, once per control tick. Implementations live in core/control and core/task;
-// they are built from the scenario's `controller:` block (core/scenario/controller_yaml.h).
+// ControlCommand out, once per control tick. It sits with the vocabulary it speaks (core/common)
+// so that every layer may name it; the implementations live in core/task (JointGrasp,
+// ManipulationController) and are built from the scenario's `controller:` block
+// (core/scenario/controller_yaml.h).
 #pragma once
 
 #include <string>

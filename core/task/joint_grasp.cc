@@ -1,4 +1,4 @@
-#include "core/control/joint_grasp.h"
+#include "core/task/joint_grasp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 namespace inhand {
 
 JointGrasp::JointGrasp(const JointGraspConfig& config, const HandModel& model)
-    : config_(config), model_(model) {}
+    : config_(config), model_(model), ik_(model_, IkConfig{.damping = config.damping}) {}
 
 void JointGrasp::Reset(const SensorFrame& first) {
   q_des_ = first.q;
@@ -59,10 +59,7 @@ ControlCommand JointGrasp::Step(const SensorFrame& frame) {
       }
       if (dir.norm() > 1e-9) {
         const Vec3 dx = config_.force_gain * err * dt * dir.normalized();
-        const TipJacobian J = model_.Jacobian(f, HandModel::Slice(frame.q, f));
-        const Eigen::Matrix3d a =
-            J * J.transpose() + config_.damping * config_.damping * Eigen::Matrix3d::Identity();
-        qf += J.transpose() * a.ldlt().solve(dx);
+        qf += ik_.DlsStep(f, HandModel::Slice(frame.q, f), dx);
       }
       all_stable = all_stable && tac.in_contact &&
                    std::abs(err) <= config_.stable_tolerance * config_.grip_force;
