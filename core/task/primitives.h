@@ -54,6 +54,11 @@ class FingerPrimitive : public Primitive {
   // the law for this tick; updates the convergence event
   virtual FingerAssignment Assign(const FingerView& v) = 0;
   bool Converged() const { return converged_; }
+  // in contact control since its first touch (composite control); false for the others
+  virtual bool touched() const { return false; }
+  // the finger has let go of the object (an exploring finger, FingerHybridControl); false for
+  // the others
+  virtual bool Released() const { return false; }
 
  protected:
   // true once `condition` has held for the dwell time
@@ -93,8 +98,7 @@ class FingerCompositeControl final : public FingerPrimitive {
   std::string Describe() const override;
   FingerRole role() const override { return FingerRole::kGrip; }
   FingerAssignment Assign(const FingerView& v) override;
-  bool touched() const { return touched_; }
-  void set_manipulating(bool m) { manipulating_ = m; }
+  bool touched() const override { return touched_; }
 
  private:
   double force_;
@@ -119,7 +123,9 @@ class FingerHybridControl final : public FingerPrimitive {
   double ForceAt(double t) const;
   // the finger has let go: its low-passed force at or below the set force's band (touching
   // lightly or lifted) for the dwell time, the ramp done. The others may move the object then.
-  bool Released() const { return released_since_ >= 0 && last_t_ - released_since_ >= dwell(); }
+  bool Released() const override {
+    return released_since_ >= 0 && last_t_ - released_since_ >= dwell();
+  }
 
  private:
   double dwell() const { return convergence_.dwell; }

@@ -50,7 +50,10 @@ struct PTask {
   // contact plus an offset, or an absolute point; palm frame
   bool absolute = false;
   Vec3 point = Vec3::Zero();
-  double force = -1.0;        // composite: < 0 planned; hybrid: the set force [N]
+  double force = -1.0;  // composite: < 0 planned; hybrid: the set force [N]
+  // hybrid: the set force is reached along a ramp this long from the force the finger was asked
+  // for (a grip finger switching to exploration) [s]; < 0: the controller's explore_ramp
+  double ramp = -1.0;
   bool manipulating = false;  // composite: moves with the object motion
 };
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/task/gait_executor.h"
 #include "core/task/gait_plan.h"
 #include "core/task/regrasp_planner.h"
 #include "core/task/task_description.h"
@@ -143,6 +144,44 @@ TEST(RegraspPlanner, ExplorerOfEachState) {
     if (a.kind == ActionKind::kExplore) EXPECT_EQ(a.explorer, ExplorerOf(a.output)) << a.name;
     if (a.kind == ActionKind::kGrip) EXPECT_EQ(a.explorer, ExplorerOf(a.entry)) << a.name;
   }
+}
+
+// the FIstates of the fingers in a regrasp state: all grip, the state's explorer exploring
+std::array<FIstate, kNumFingers> FIstatesOf(RegraspState state) {
+  std::array<FIstate, kNumFingers> s;
+  s.fill({true, FingerRole::kGrip});
+  if (ExplorerOf(state) >= 0) s[ExplorerOf(state)].role = FingerRole::kExplore;
+  return s;
+}
+
+// the regrasp FSM coded in the structural task description (paper §III.B): every action
+// A1..A13 compiles into a CTask that is valid from the FIstates of its entry state and leaves the
+// fingers in those of its output state; a rotation's CTask carries the step, moved by exactly
+// the fingers that rotate
+TEST(GaitExecutor, EveryActionCompilesIntoAValidCTask) {
+  const MotionWaypoint step{Vec3(0.17, 0, 0), Vec3::Zero(), 1.0};
+  for (const RegraspAction& a : RegraspActions()) {
+    const CTask t = CompileAction(a, Vec3(0.01, 0, 0.1), Vec3(0.02, 0, 0.1), 0.1, step);
+    const auto issue = Validate(t, FIstatesOf(a.entry));
+    EXPECT_FALSE(issue.has_value()) << a.name << ": " << issue->message;
+    EXPECT_EQ(t.motion.size(), a.kind == ActionKind::kRotate ? 1u : 0u) << a.name;
+    for (int i = 0; i < kNumFingers; ++i) {
+      ASSERT_EQ(t.fingers[i].size(), 1u) << a.name;
+      const PTask& p = t.fingers[i][0];
+      EXPECT_EQ(p.output, FIstatesOf(a.output)[i]) << a.name << " finger " << i;
+      if (a.kind == ActionKind::kRotate && p.primitive == PrimitiveKind::kComposite) {
+        EXPECT_EQ(p.manipulating, a.rotating[i]) << a.name << " finger " << i;
+      }
+    }
+  }
+  // A4 R Exploration: R explores with the small force where it is, the others grip
+  const CTask a4 = CompileAction(RegraspActions()[3], Vec3(0.01, 0, 0.1), Vec3(), 0.1, step);
+  const PTask& r = a4.fingers[Index(Finger::kRing)][0];
+  EXPECT_EQ(ToString(r.primitive), "hybrid");
+  EXPECT_EQ(TransitionName(r.transition), "force_settled");
+  EXPECT_TRUE(r.absolute && r.point.isApprox(Vec3(0.01, 0, 0.1)));
+  EXPECT_DOUBLE_EQ(r.force, 0.1);
+  EXPECT_EQ(ToString(a4.fingers[Index(Finger::kThumb)][0].primitive), "composite");
 }
 
 PTask Task(PrimitiveKind primitive, Transition until, FIstate entry) {
