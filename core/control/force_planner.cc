@@ -3,6 +3,80 @@
 #include <algorithm>
 
 namespace inhand {
+namespace {
+
+// The regularised least squares with bounds, for given directions:
+//   min |U f - target|² + λ |f - ref|²,  lb <= f <= ub,  Σ f >= total
+// by an active set: contacts the solution pushes past a bound are held there and the others
+// solved again; the level row (Σ f = total) joins only where the resultant rows alone leave
+// the sum below it (the level is a lower bound, not a compromise with the resultant).
+Eigen::VectorXd SolveBounded(const Eigen::MatrixXd& U, const Vec3& target,
+                             const Eigen::VectorXd& ref, const Eigen::VectorXd& lb, double ub,
+                             double total, double lambda) {
+  const int m = static_cast<int>(ref.size());
+  std::vector<int> held(m, 0);  // -1 at lb, +1 at ub
+  bool level = false;
+  Eigen::VectorXd f = ref;
+  for (int pass = 0; pass <= 2 * m + 3; ++pass) {
+    Vec3 rhs = target;
+    double rest = total;
+    std::vector<int> free;
+    for (int k = 0; k < m; ++k) {
+      if (held[k] != 0) {
+        f[k] = held[k] < 0 ? lb[k] : ub;
+        rhs -= f[k] * U.col(k);
+        rest -= f[k];
+      } else {
+        free.push_back(k);
+      }
+    }
+    if (free.empty()) {
+      if (!level && f.sum() < total - 1e-9) {
+        level = true;
+        std::fill(held.begin(), held.end(), 0);
+        continue;
+      }
+      break;
+    }
+    const int nf = static_cast<int>(free.size());
+    const int rows = level ? 4 : 3;
+    Eigen::MatrixXd Uf(rows, nf);
+    Eigen::VectorXd rf(nf), t(rows);
+    for (int j = 0; j < nf; ++j) {
+      Uf.block<3, 1>(0, j) = U.col(free[j]);
+      if (level) Uf(3, j) = 1.0;
+      rf[j] = ref[free[j]];
+    }
+    t.head<3>() = rhs;
+    if (level) t[3] = rest;
+    const Eigen::MatrixXd A = Uf.transpose() * Uf + lambda * Eigen::MatrixXd::Identity(nf, nf);
+    const Eigen::VectorXd x = A.ldlt().solve(Uf.transpose() * t + lambda * rf);
+    for (int j = 0; j < nf; ++j) f[free[j]] = x[j];
+    Eigen::VectorXd clamped = f;
+    for (int k = 0; k < m; ++k) clamped[k] = std::clamp(f[k], lb[k], std::max(lb[k], ub));
+    if (!level && clamped.sum() < total - 1e-9) {
+      // the level binds: start the bounds again with its row
+      level = true;
+      std::fill(held.begin(), held.end(), 0);
+      continue;
+    }
+    bool changed = false;
+    for (int k : free) {
+      if (f[k] < lb[k] - 1e-12) {
+        held[k] = -1;
+        changed = true;
+      } else if (f[k] > ub + 1e-12) {
+        held[k] = 1;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  for (int k = 0; k < m; ++k) f[k] = std::clamp(f[k], lb[k], std::max(lb[k], ub));
+  return f;
+}
+
+}  // namespace
 
 ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
                              const Vec3& resultant) const {
@@ -32,15 +106,22 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
       given = true;
     }
   }
-  double mean = 0, least = 1e300;
-  for (int i : balancing) {
+  double mean = 0, least = 1e300, slip = 0;
+  Eigen::VectorXd lb(m);
+  for (int k = 0; k < m; ++k) {
+    const int i = balancing[k];
     mean += dist[i] / m;
     least = std::min(least, dist[i]);
+    const double s = std::max(1.0, contacts[i].slip);
+    slip += s / m;
+    lb[k] = std::min(config_.max_force, config_.min_force * s);
   }
   if (mean < 1e-9) return plan;
+  const double ub = config_.max_force;
+  // (G2) before the friction term: the light-object level, raised where contacts slip
+  double level = std::min(ub, config_.grip_force * slip);
   // reference in the null space of the direction matrix, scaled to the grip levels
-  const double alpha =
-      std::max(config_.grip_force / mean, least > 1e-9 ? config_.min_force / least : 0.0);
+  const double alpha = std::max(level / mean, least > 1e-9 ? config_.min_force / least : 0.0);
 
   // balance the fixed forces towards the desired resultant: δ = (UᵀU + λI)⁻¹ Uᵀ (F_d - b)
   Vec3 b = -resultant;
@@ -48,77 +129,59 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
     if (contacts[i].fixed_force >= 0) b += contacts[i].fixed_force * plan.direction[i];
   Eigen::MatrixXd U(3, m);
   for (int k = 0; k < m; ++k) U.col(k) = plan.direction[balancing[k]];
-  const Eigen::MatrixXd A =
-      U.transpose() * U + config_.regularization * Eigen::MatrixXd::Identity(m, m);
-  // with given directions the reference is no longer balanced by itself: balance it too
   Eigen::VectorXd ref(m);
   for (int k = 0; k < m; ++k) ref[k] = alpha * dist[balancing[k]];
-  if (given) b += U * ref;
-  const Eigen::VectorXd delta = -A.ldlt().solve(U.transpose() * b);
 
+  // the remainder r friction must carry, and the level (G1) asks for given it
+  Eigen::VectorXd f(m);
+  auto friction_level = [&](const Eigen::VectorXd& x) {
+    plan.friction_load = -b - U * x;
+    return config_.friction_margin * plan.friction_load.norm() / (config_.mu_min * m);
+  };
   if (given) {
     // given directions: the reference is no null-space solution, so scaling it up balances
     // nothing (where the directions cannot balance, it only inflated every force). Instead
-    // the regularised least squares with the bound f >= min_force: contacts the solution
-    // pushes below the bound are held there and the others solved again (active set).
-    std::vector<bool> held(m, false);
-    Eigen::VectorXd f = ref;
-    for (int pass = 0; pass <= m; ++pass) {
-      bool changed = pass == 0;
-      for (int k = 0; k < m; ++k) {
-        if (!held[k] && f[k] < config_.min_force && pass > 0) {
-          held[k] = true;
-          changed = true;
-        }
-      }
-      if (!changed) break;
-      // free contacts: (UfᵀUf + λI) x = Ufᵀ(F_d - b_fixed - Uh min) + λ ref_f
-      Vec3 rhs = -b + U * ref;  // F_d - b_fixed
-      std::vector<int> free;
-      for (int k = 0; k < m; ++k) {
-        if (held[k])
-          rhs -= config_.min_force * U.col(k);
-        else
-          free.push_back(k);
-      }
-      for (int k = 0; k < m; ++k)
-        if (held[k]) f[k] = config_.min_force;
-      if (free.empty()) break;
-      const int nf = static_cast<int>(free.size());
-      // one more row holds the grip level: the mean force stays grip_force
-      Eigen::MatrixXd Uf(4, nf);
-      Eigen::VectorXd rf(nf);
-      for (int j = 0; j < nf; ++j) {
-        Uf.block<3, 1>(0, j) = U.col(free[j]);
-        Uf(3, j) = 1.0;
-        rf[j] = ref[free[j]];
-      }
-      Eigen::Vector4d target;
-      target << rhs, m * config_.grip_force - (m - nf) * config_.min_force;
-      const Eigen::MatrixXd Af =
-          Uf.transpose() * Uf + config_.regularization * Eigen::MatrixXd::Identity(nf, nf);
-      const Eigen::VectorXd x =
-          Af.ldlt().solve(Uf.transpose() * target + config_.regularization * rf);
-      for (int j = 0; j < nf; ++j) f[free[j]] = x[j];
+    // the bounded regularised least squares, held to the level from below.
+    f = SolveBounded(U, -b, ref, lb, ub, m * level, config_.regularization);
+    const double g = friction_level(f);
+    if (g > level + 1e-9) {
+      level = std::min(ub, g);
+      ref *= level / std::max(1e-12, ref.mean());
+      f = SolveBounded(U, -b, ref, lb, ub, m * level, config_.regularization);
+      friction_level(f);
     }
-    for (int k = 0; k < m; ++k) plan.magnitude[balancing[k]] = std::max(config_.min_force, f[k]);
   } else {
-    // more of the null-space reference where the balance would push a contact below the minimum
-    double scale = alpha;
-    for (int k = 0; k < m; ++k) {
-      const int i = balancing[k];
-      if (dist[i] > 1e-9) scale = std::max(scale, (config_.min_force - delta[k]) / dist[i]);
-    }
-    for (int k = 0; k < m; ++k) {
-      const int i = balancing[k];
-      plan.magnitude[i] = std::max(config_.min_force, scale * dist[i] + delta[k]);
+    const Eigen::MatrixXd A =
+        U.transpose() * U + config_.regularization * Eigen::MatrixXd::Identity(m, m);
+    const Eigen::VectorXd delta = -A.ldlt().solve(U.transpose() * b);
+    // more of the null-space reference where the balance would push a contact below the
+    // minimum, or where (G1) asks for a higher level
+    auto solve = [&](double scale) {
+      for (int k = 0; k < m; ++k) {
+        const int i = balancing[k];
+        if (dist[i] > 1e-9) scale = std::max(scale, (lb[k] - delta[k]) / dist[i]);
+      }
+      // (no upper clamp here: it would break the balance; the plan says saturated instead)
+      for (int k = 0; k < m; ++k) f[k] = std::max(lb[k], scale * dist[balancing[k]] + delta[k]);
+    };
+    solve(alpha);
+    const double g = friction_level(f);
+    if (g > level + 1e-9) {
+      level = std::min(ub, g);
+      solve(std::max(alpha, level / mean));
+      friction_level(f);
     }
   }
+  plan.grip_level = level;
+  plan.saturated =
+      f.maxCoeff() >= ub - 1e-9 ||
+      config_.friction_margin * plan.friction_load.norm() > config_.mu_min * f.sum() + 1e-9;
+  for (int k = 0; k < m; ++k) plan.magnitude[balancing[k]] = f[k];
   for (int i = 0; i < n; ++i) {
     if (contacts[i].fixed_force >= 0) plan.magnitude[i] = contacts[i].fixed_force;
-    const Vec3 f = plan.magnitude[i] * plan.direction[i];
-    plan.resultant_force += f;
-    plan.resultant_moment += (contacts[i].point - plan.centroid).cross(f);
+    const Vec3 fi = plan.magnitude[i] * plan.direction[i];
+    plan.resultant_force += fi;
+    plan.resultant_moment += (contacts[i].point - plan.centroid).cross(fi);
   }
   plan.valid = true;
   return plan;

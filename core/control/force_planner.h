@@ -13,6 +13,24 @@
 // the paper; the local controller passes the resultant its object-position feedback asks for
 // (a PI on the vision position error), which the same least squares distributes.
 //
+// Grip law (the grip level follows the load; no object mass or friction is known). Let R be the
+// resultant asked for (the inferred load: the unknown weight and disturbances), f the planned
+// normal magnitudes along u_i, and r = R - Σ f_i u_i the part of R the normal forces do not
+// deliver. The object is in equilibrium only if friction carries r; with the tangential load
+// shared in proportion to the normal forces (each contact's share of the friction capacity),
+// contact i carries t_i = r f_i / Σf, and it stays inside a friction cone of the ASSUMED
+// coefficient mu_min with a margin m_f iff |t_i| <= mu_min f_i / m_f, i.e. for every contact
+//     Σ f >= m_f |r| / mu_min.                                                         (G1)
+// The grip level (the mean force) is therefore
+//     g = max(grip_force * s, m_f |r| / (mu_min n)),                                   (G2)
+// where grip_force is the light-object level (a light object, whose R is small, keeps it) and
+// s >= 1 the slip factor the caller raises where tactile data show a contact slipping (the
+// cone of the true µ was left: a contact the assumed µ does not describe). The level is a
+// LOWER bound on the mean (the resultant rows may ask for more: a heavy object resting on the
+// thumb needs the thumb's force above the level, not a compromise with it), each contact's
+// force lies in [min_force * s_i, max_force] (max_force: what a finger can press), and where
+// (G1) cannot be met below max_force the plan says so (saturated).
+//
 // inputs: contact points (palm frame), optional fixed forces, desired resultant. outputs: per
 // contact a unit direction (the force the finger applies to the object) and a magnitude.
 #pragma once
@@ -27,6 +45,11 @@ struct ForcePlannerConfig {
   double grip_force = 1.0;       // mean force over the balancing contacts [N]
   double min_force = 0.3;        // no balancing contact gets less [N]
   double regularization = 0.05;  // λ: how far the balance may bend the reference [-]
+  // grip law (G1-G2): the friction coefficient the controller assumes (not the object's), the
+  // margin on the friction cone and the largest normal force a finger may be asked for
+  double mu_min = 0.4;           // [-]
+  double friction_margin = 1.5;  // [-]
+  double max_force = 4.0;        // [N]
 };
 
 struct PlannedContact {
@@ -35,6 +58,7 @@ struct PlannedContact {
   // non-zero: push along this unit direction (e.g. the contact normal estimate) instead of
   // towards the centroid; the magnitudes then come from the least squares alone
   Vec3 direction = Vec3::Zero();
+  double slip = 1.0;  // s_i >= 1: this contact slips, its minimum force and the level rise
 };
 
 struct ForcePlan {
@@ -43,6 +67,9 @@ struct ForcePlan {
   std::vector<double> magnitude;  // [N]
   Vec3 resultant_force = Vec3::Zero();
   Vec3 resultant_moment = Vec3::Zero();  // about the centroid
+  double grip_level = 0.0;               // g of (G2), the mean the plan was held to [N]
+  Vec3 friction_load = Vec3::Zero();     // r: the resultant friction must carry [N]
+  bool saturated = false;                // (G1) or a minimum needs more than max_force
   bool valid = false;                    // false with fewer than two balancing contacts
 };
 

@@ -19,6 +19,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   posture_ = q_des_;
   last_t_ = frame.t;
   estimator_.Reset();
+  resultant_integral_ = load_ = Vec3::Zero();
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
@@ -96,7 +97,13 @@ LocalOutput LocalManipulationController::Step(
         position_planner_.LimitStep(PositionPlanner::ObjectMotion(object.previous, object.target));
     m_fb = position_planner_.Feedback(object.estimate, object.target);
     const Vec3 e = object.target.translation() - object.estimate.translation();
-    const double bound = config_.max_resultant;
+    // the inferred load: the integral (what holding the object has needed), low-passed; the
+    // bound on the resultant follows it with a margin, from max_resultant up to max_force
+    const double w = config_.load_time > 0 ? std::min(1.0, dt / config_.load_time) : 1.0;
+    load_ += w * (resultant_integral_ - load_);
+    const double bound =
+        std::min(config_.force.max_force,
+                 std::max(config_.max_resultant, config_.resultant_margin * load_.norm()));
     resultant_integral_ += config_.resultant_i * dt * e;
     if (resultant_integral_.norm() > bound)
       resultant_integral_ *= bound / resultant_integral_.norm();
@@ -104,6 +111,7 @@ LocalOutput LocalManipulationController::Step(
     if (resultant.norm() > bound) resultant *= bound / resultant.norm();
   } else {
     resultant_integral_.setZero();
+    load_.setZero();
   }
 
   LocalOutput out;

@@ -34,8 +34,14 @@ struct LocalControllerConfig {
   // for a resultant force that holds the object where it should be
   double resultant_p = 100.0;   // [N/m]
   double resultant_i = 1000.0;  // [N/(m s)]
-  double max_resultant = 1.5;   // [N]
-  double normal_filter = 0.2;   // EMA weight of a new contact-normal sample per tick [-]
+  // the bound on |resultant| adapts to the inferred load L (the integral, low-passed with
+  // load_time): max(max_resultant, resultant_margin |L|), at most the finger's max_force (one
+  // finger alone may have to oppose the load). An integral pressing on the bound raises it by
+  // the margin per load_time, so a released weight is taken up within a few load_time.
+  double max_resultant = 1.5;     // [N]
+  double resultant_margin = 0.0;  // [-]; 0: the bound stays max_resultant
+  double load_time = 0.02;        // [s]
+  double normal_filter = 0.2;     // EMA weight of a new contact-normal sample per tick [-]
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
   double max_lost_time = 0.5;  // a lost contact's last point stays in the force plan [s]
@@ -121,6 +127,7 @@ class LocalManipulationController {
   std::array<Vec3, kNumFingers> tip_{}, contact_{}, normal_{}, direction_{};
   std::array<double, kNumFingers> contact_time_{};
   Vec3 resultant_integral_ = Vec3::Zero();
+  Vec3 load_ = Vec3::Zero();  // the inferred load L
   double last_t_ = 0.0;
 };
 

@@ -33,7 +33,7 @@ bool PoseEstimator::Fit(const std::array<bool, kNumFingers>& use,
     p_mean += points[i];
     ++n;
   }
-  if (n < 2) return false;
+  if (n < std::max(1, config_.min_translation_contacts)) return false;
   a_mean /= n;
   p_mean /= n;
   Eigen::Matrix3d R = pose_.linear();

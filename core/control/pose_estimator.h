@@ -27,6 +27,9 @@ struct PoseEstimatorConfig {
   double orientation_time = 0.03;  // τ of the pull towards the vision orientation [s]; 0: take it
   // the contacts' rotation is fitted from this many contacts on (fewer: translation only)
   int min_rotation_contacts = 3;
+  // and the translation from this many (1: a single contact left, e.g. the thumb under a
+  // falling object, still moves the estimate)
+  int min_translation_contacts = 2;
 };
 
 class PoseEstimator {
@@ -46,7 +49,8 @@ class PoseEstimator {
   const PoseEstimatorConfig& config() const { return config_; }
 
  private:
-  // the pose that moves the anchors onto the points (rigid fit); false with < 2 anchors
+  // the pose that moves the anchors onto the points (rigid fit); false with fewer than
+  // min_translation_contacts
   bool Fit(const std::array<bool, kNumFingers>& use, const std::array<Vec3, kNumFingers>& points,
            Pose* out) const;
   void Anchor(const std::array<bool, kNumFingers>& grip,

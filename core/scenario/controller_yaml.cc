@@ -173,6 +173,10 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   l.force.min_force = r.Double("min_force", l.force.min_force, Range::Closed(0, 50));
   l.force.regularization =
       r.Double("force_regularization", l.force.regularization, Range::OpenClosed(0, 100));
+  l.force.mu_min = r.Double("mu_min", l.force.mu_min, Range::OpenClosed(0, 10));
+  l.force.friction_margin =
+      r.Double("friction_margin", l.force.friction_margin, Range::Closed(1, 100));
+  l.force.max_force = r.Double("max_force", l.force.max_force, Range::OpenClosed(0, 100));
   l.normal_filter = r.Double("normal_filter", l.normal_filter, Range::OpenClosed(0, 1));
   l.normal_directions = r.Choice("force_direction", "centroid", {"centroid", "normal"}) == "normal";
   l.max_lost_time = r.Double("max_lost_time", l.max_lost_time, Range::Closed(0, 10));
@@ -187,6 +191,8 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
       est.Double("position_time", l.estimator.position_time, Range::Closed(0, 60));
   l.estimator.orientation_time =
       est.Double("orientation_time", l.estimator.orientation_time, Range::Closed(0, 60));
+  l.estimator.min_translation_contacts = est.Int(
+      "min_translation_contacts", l.estimator.min_translation_contacts, Range::Closed(1, 4));
   c.auto_replan = r.Bool("auto_replan", c.auto_replan);
   c.replan_delay = r.Double("replan_delay", c.replan_delay, Range::Closed(0, 10));
   c.replan_retry = r.Double("replan_retry", c.replan_retry, Range::OpenClosed(0, 10));
@@ -204,6 +210,8 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   l.resultant_p = pos.Double("resultant_p", l.resultant_p, Range::Closed(0, 1e5));
   l.resultant_i = pos.Double("resultant_i", l.resultant_i, Range::Closed(0, 1e6));
   l.max_resultant = pos.Double("max_resultant", l.max_resultant, Range::Closed(0, 20));
+  l.resultant_margin = pos.Double("resultant_margin", l.resultant_margin, Range::Closed(0, 100));
+  l.load_time = pos.Double("load_time", l.load_time, Range::Closed(0, 60));
   pos.Finish();
 
   const Reader comp = r.MapOr("composite");
@@ -216,6 +224,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   k.tangent_gain = comp.Double("tangent_gain", k.tangent_gain, Range::Closed(0, 1000));
   k.max_speed = comp.Double("max_speed", k.max_speed, Range::OpenClosed(0, 5));
   k.slide_speed = comp.Double("slide_speed", k.max_speed, Range::OpenClosed(0, 5));
+  k.tangential_feedback = comp.Bool("tangential_feedback", k.tangential_feedback);
   comp.Finish();
 
   const Reader ik = r.MapOr("ik");
@@ -255,6 +264,7 @@ std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& 
   c.grasp.release_timeout =
       g.Double("release_timeout", std::max(c.grasp.release_timeout, c.grasp.release_wait),
                Range::OpenClosed(0, 600));
+  c.grasp.hold_from_request = g.Bool("hold_from_request", c.grasp.hold_from_request);
   if (c.grasp.release_timeout < c.grasp.release_wait)
     g.FailAt("release_timeout", "must not be shorter than release_wait");
   if (g.Has("posture")) {

@@ -68,6 +68,9 @@ void HandoverStatechart::StepGrasp(TaskContext* ctx, const SensorFrame& frame) {
   if (frame.t - stable_since_ >= grasp.stable_time) {
     phase_ = TaskPhase::kReleaseRequested;
     phase_t_ = frame.t;
+    // hold_from_request: from here the hand holds the object where the grasp took it, so the
+    // weight the human lets go of is taken up by the position feedback at once
+    ctx->reference = ctx->pose;
   }
 }
 

@@ -26,6 +26,10 @@ struct GraspConfig {
   // release: from the request, the grip must still hold (two or more grip contacts) after
   // release_wait; not so within this long is a fault [s]
   double release_timeout = 2.0;
+  // the position feedback holds the object from the release request on (at the pose the grasp
+  // took it), not only after release_wait: a heavy object the human lets go of is not left to
+  // the force loops alone, which keep the planned, balanced forces and let it fall meanwhile
+  bool hold_from_request = false;
   bool has_posture = false;
   JointVector posture = JointVector::Zero();  // IK null-space posture during the approach
 };

@@ -66,7 +66,9 @@ ControlCommand ManipulationController::Command(const SensorFrame& frame) {
     const int i = Index(f);
     if (ctx_.finger[i].primitive) assignment[i] = ctx_.finger[i].primitive->Assign(View(frame, f));
   }
-  const bool released = phase >= TaskPhase::kHold && ctx_.has_pose;
+  const TaskPhase holding_from =
+      config_.grasp.hold_from_request ? TaskPhase::kReleaseRequested : TaskPhase::kHold;
+  const bool released = phase >= holding_from && ctx_.has_pose;
   const bool paused = ctx_.Replanning();
   ObjectTarget target;
   if (released && ctx_.object) {

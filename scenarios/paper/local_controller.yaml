@@ -6,6 +6,11 @@ controller:
   grip_force: 1.0            # mean planned grip force [N]
   force_direction: normal    # along the tip-geometry contact normal (centroid: the paper's)
   force_regularization: 0.01
+  # grip law (core/control/force_planner.h, G1-G2): the friction coefficient assumed for any
+  # object, the margin on its cone, the most a finger is asked to press [N]
+  mu_min: 0.4
+  friction_margin: 1.5
+  max_force: 4.0
   # no grip contact below this [N]: light contacts slip first (stick-slip chatter on the
   # side fingers) and give the least torque about the thumb-middle axis
   min_force: 0.6
@@ -45,6 +50,9 @@ controller:
     overshoot: 0.015
     stable_time: 0.3
     release_wait: 0.4
+    # the position feedback takes up the weight from the release request on (a 100 g sphere
+    # sagged 2.5 cm at the release and tracked with 0.019 rad RMS; held from the request 0.003)
+    hold_from_request: true
     posture:
       T: [0.0, 0.356, 0.460, 0.505]
       F: [0.314, 0.430, 0.598, 0.632]

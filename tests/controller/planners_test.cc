@@ -152,5 +152,58 @@ TEST(ForcePlanner, NeedsTwoBalancingContacts) {
   EXPECT_FALSE(planner.Plan(c).valid);
 }
 
+// two contacts 3.5 cm either side of (0.09, 0, 0.055) along `axis`, pushing towards each other
+std::vector<PlannedContact> Opposed(const Vec3& axis) {
+  std::vector<PlannedContact> p(2);
+  for (int i = 0; i < 2; ++i) {
+    const double side = i == 0 ? 1.0 : -1.0;
+    p[i].point = Vec3(0.09, 0, 0.055) + side * 0.035 * axis;
+    p[i].direction = -side * axis;
+  }
+  return p;
+}
+
+// the grip law (G1-G2): a resultant the normals cannot deliver must be carried by friction of
+// the assumed mu_min with the margin, so the level rises; a light load keeps grip_force
+TEST(ForcePlanner, GripLevelFollowsTheLoadFrictionMustCarry) {
+  ForcePlannerConfig c;
+  c.grip_force = 1.0;
+  c.min_force = 0.3;
+  c.regularization = 0.01;
+  c.mu_min = 0.5;
+  c.friction_margin = 1.5;
+  c.max_force = 10.0;
+  const ForcePlanner planner(c);
+  // two fingers pinching along y: their normals cannot carry a load along z
+  const auto p = Opposed(Vec3::UnitY());
+  const ForcePlan light = planner.Plan(p, Vec3(0, 0, 0.1));
+  EXPECT_NEAR(light.grip_level, 1.0, 1e-9);
+  const ForcePlan heavy = planner.Plan(p, Vec3(0, 0, 2.0));
+  ASSERT_TRUE(heavy.valid);
+  // Σ f >= m_f |r| / mu_min = 1.5 * 2 / 0.5 = 6 N: 3 N per finger
+  EXPECT_NEAR(heavy.friction_load.norm(), 2.0, 1e-6);
+  EXPECT_NEAR(heavy.magnitude[0] + heavy.magnitude[1], 6.0, 1e-3);
+  EXPECT_FALSE(heavy.saturated);
+  // beyond the finger's maximum force the plan says so
+  c.max_force = 2.0;
+  const ForcePlan capped = ForcePlanner(c).Plan(p, Vec3(0, 0, 2.0));
+  EXPECT_LE(capped.magnitude[0], 2.0 + 1e-9);
+  EXPECT_TRUE(capped.saturated);
+}
+
+// a load the normals can carry (a thumb under the object) is not a compromise with the level:
+// the resultant rows get it, the level is only the floor
+TEST(ForcePlanner, GripLevelIsAFloorNotACompromiseWithTheResultant) {
+  ForcePlannerConfig c;
+  c.grip_force = 1.0;
+  c.min_force = 0.3;
+  c.regularization = 0.01;
+  const ForcePlanner planner(c);
+  const auto p = Opposed(-Vec3::UnitZ());
+  const ForcePlan plan = planner.Plan(p, Vec3(0, 0, 2.0));
+  EXPECT_NEAR(plan.resultant_force.z(), 2.0, 0.05);
+  EXPECT_GE(plan.magnitude[1], 0.3 - 1e-9);
+}
+
 }  // namespace
 }  // namespace inhand
