@@ -194,11 +194,7 @@ TEST(ForcePlanner, GripLevelFollowsTheLoadFrictionMustCarry) {
 // a load the normals can carry (a thumb under the object) is not a compromise with the level:
 // the resultant rows get it, the level is only the floor
 TEST(ForcePlanner, GripLevelIsAFloorNotACompromiseWithTheResultant) {
-  ForcePlannerConfig c;
-  c.grip_force = 1.0;
-  c.min_force = 0.3;
-  c.regularization = 0.01;
-  const ForcePlanner planner(c);
+  const ForcePlanner planner({1.0, 0.3, 0.01});
   const auto p = Opposed(-Vec3::UnitZ());
   const ForcePlan plan = planner.Plan(p, Vec3(0, 0, 2.0));
   EXPECT_NEAR(plan.resultant_force.z(), 2.0, 0.05);
