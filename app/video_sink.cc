@@ -66,6 +66,12 @@ Overlay BaseOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpe
   return o;
 }
 
+// a code column's value (the trace keeps codes as numbers)
+int TraceCode(double v) { return static_cast<int>(std::lround(v)); }
+
+// the storyboard takes a tile where this changes: phase, regrasp state, the human's hold
+int StoryKeyOf(int phase, int state, int holding) { return phase * 100 + state * 2 + holding; }
+
 StoryboardTile Tile(const Frame& f, const std::string& caption) {
   // nearest-neighbour downscale to the tile size
   StoryboardTile t{kStoryWidth, kStoryHeight, {}, caption};
@@ -115,10 +121,10 @@ class LiveVideo final : public FrameSink {
     for (int i = 0; i < kNumFingers; ++i) roles[i] = f.command.finger[i].role;
     Job job;
     if (out_.overlays)
-      job.overlay = LiveOverlay(model_, f.world.data(), out_, roles, f.truth.object,
+      job.overlay = LiveOverlay(model_, f.world.data(), out_, roles, f.truth,
                                 f.command.target_valid ? &f.command.target : nullptr, {f.hud});
     // a storyboard tile where the phase, the regrasp state or the human's hold changes
-    const int key = f.command.task_phase * 100 + f.command.task_state * 2 + f.truth.human_holding;
+    const int key = StoryKeyOf(f.command.task_phase, f.command.task_state, f.truth.human_holding);
     if (out_.storyboard && key != story_key_) {
       story_key_ = key;
       job.story = StoryCaption(f.truth.t, f.command.task_phase, f.command.task_state,
@@ -260,21 +266,10 @@ RenderOptions RenderOptionsOf(const scenario::Scenario& s) {
 }
 
 Overlay LiveOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
-                    const std::array<FingerRole, kNumFingers>& roles, const Pose& object,
+                    const std::array<FingerRole, kNumFingers>& roles, const sim::GroundTruth& truth,
                     const Pose* target, std::vector<std::string> hud) {
-  Overlay o = BaseOverlay(m, d, out, roles, object, target, std::move(hud));
-  const int obj = mj_name2id(m, mjOBJ_GEOM, sim::SceneNames::kObjectGeom);
-  // true contact forces on the object, world frame
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    if (c.geom1 != obj && c.geom2 != obj) continue;
-    mjtNum local[6], world[3];
-    mj_contactForce(m, d, i, local);
-    mju_rotVecMatT(world, local, c.frame);            // contact frame -> world
-    const double sign = c.geom2 == obj ? 1.0 : -1.0;  // force of geom1 on geom2
-    o.contacts.push_back(
-        {Vec3(c.pos[0], c.pos[1], c.pos[2]), sign * Vec3(world[0], world[1], world[2])});
-  }
+  Overlay o = BaseOverlay(m, d, out, roles, truth.object, target, std::move(hud));
+  for (const sim::ContactTruth& c : truth.contacts) o.contacts.push_back({c.point, c.force});
   return o;
 }
 
@@ -291,25 +286,17 @@ std::string StoryCaption(double t, int phase, int state, bool holding) {
   return buf;
 }
 
-TraceReplay::TraceReplay(const TraceTable& trace) : trace_(trace) {
-  for (int k = 0; k < kNumJoints; ++k)
-    q_[k] = Col(std::string("joint/") + kFingerLetter[k / kJointsPerFinger] +
-                std::to_string(k % kJointsPerFinger) + "/q");
-  const char* pose[7] = {"obj/true/pos/x",  "obj/true/pos/y",  "obj/true/pos/z", "obj/true/quat/w",
-                         "obj/true/quat/x", "obj/true/quat/y", "obj/true/quat/z"};
-  for (int k = 0; k < 7; ++k) pose_[k] = Col(pose[k]);
-}
-
-const std::vector<double>* TraceReplay::Col(const std::string& name) const {
-  return &trace_.Column(name);
+TraceReplay::TraceReplay(const TraceTable& trace) : trace_(trace), reader_(trace) {
+  reader_.Require(trace::Col::kQ);
+  reader_.Require(trace::Col::kObjPos);
+  reader_.Require(trace::Col::kObjQuat);
 }
 
 Pose TraceReplay::ObjectPose(size_t i) const {
+  const trace::TraceRecord r = reader_.At(i);
   Pose obj = Pose::Identity();
-  obj.translation() = Vec3((*pose_[0])[i], (*pose_[1])[i], (*pose_[2])[i]);
-  obj.linear() = Quat((*pose_[3])[i], (*pose_[4])[i], (*pose_[5])[i], (*pose_[6])[i])
-                     .normalized()
-                     .toRotationMatrix();
+  obj.translation() = r.obj_pos;
+  obj.linear() = r.obj_quat.normalized().toRotationMatrix();
   return obj;
 }
 
@@ -320,8 +307,9 @@ size_t TraceReplay::RowAt(double t) const {
 }
 
 void TraceReplay::Apply(size_t i, sim::World* world) const {
+  const trace::TraceRecord r = reader_.At(i);
   JointVector qv;
-  for (int k = 0; k < kNumJoints; ++k) qv[k] = (*q_[k])[i];
+  for (int k = 0; k < kNumJoints; ++k) qv[k] = r.joint[k].q;
   world->SetState(qv, ObjectPose(i));
 }
 
@@ -329,59 +317,46 @@ Overlay TraceReplay::OverlayAt(size_t i, const sim::World& world,
                                const scenario::OutputSpec& out) const {
   const mjModel* m = world.model();
   const mjData* d = world.data();
+  const trace::TraceRecord r = reader_.At(i);
   std::array<FingerRole, kNumFingers> roles;
-  for (Finger f : kAllFingers)
-    roles[Index(f)] = static_cast<FingerRole>(
-        std::lround(trace_.Column(std::string("finger/") + Letter(f) + "/role")[i]));
-  const Pose obj = ObjectPose(i);
+  for (int f = 0; f < kNumFingers; ++f)
+    roles[f] = static_cast<FingerRole>(TraceCode(r.finger[f].role));
   Pose target = Pose::Identity();
-  const bool has_target = trace_.Has("obj/target/pos/x") && trace_.Has("task/motion_active") &&
-                          trace_.Column("task/motion_active")[i] > 0.5;
+  const bool has_target = reader_.Has(trace::Col::kTargetPos) &&
+                          reader_.Has(trace::Col::kMotionActive) && r.motion_active > 0.5;
   if (has_target) {
-    target.translation() =
-        Vec3(trace_.Column("obj/target/pos/x")[i], trace_.Column("obj/target/pos/y")[i],
-             trace_.Column("obj/target/pos/z")[i]);
-    target.linear() =
-        Quat(trace_.Column("obj/target/quat/w")[i], trace_.Column("obj/target/quat/x")[i],
-             trace_.Column("obj/target/quat/y")[i], trace_.Column("obj/target/quat/z")[i])
-            .normalized()
-            .toRotationMatrix();
+    target.translation() = r.target_pos;
+    target.linear() = r.target_quat.normalized().toRotationMatrix();
   }
-  Overlay o = BaseOverlay(m, d, out, roles, obj, has_target ? &target : nullptr, Hud(i));
+  Overlay o = BaseOverlay(m, d, out, roles, ObjectPose(i), has_target ? &target : nullptr, Hud(i));
   for (Finger f : kAllFingers) {
-    const std::string p = std::string("finger/") + Letter(f) + "/";
-    const double fn = trace_.Column(p + "force_true")[i];
-    if (!(fn > 0)) continue;
+    const auto& c = r.finger[Index(f)];
+    if (!(c.force_true > 0)) continue;
     // the trace keeps force magnitudes: along the pad's normal (tip centre to point)
-    const Vec3 pt(trace_.Column(p + "point_true/x")[i], trace_.Column(p + "point_true/y")[i],
-                  trace_.Column(p + "point_true/z")[i]);
-    o.contacts.push_back({pt, fn * (pt - TipCentre(m, d, f)).normalized()});
+    o.contacts.push_back(
+        {c.point_true, c.force_true * (c.point_true - TipCentre(m, d, f)).normalized()});
   }
   return o;
 }
 
 int TraceReplay::StoryKey(size_t i) const {
-  auto at = [&](const char* c) {
-    return trace_.Has(c) ? static_cast<int>(std::lround(trace_.Column(c)[i])) : 0;
-  };
-  return at("task/phase") * 100 + at("task/state") * 2 + at("human/holding");
+  const trace::TraceRecord r = reader_.At(i);
+  return StoryKeyOf(TraceCode(r.phase), TraceCode(r.state), TraceCode(r.holding));
 }
 
 std::vector<std::string> TraceReplay::Hud(size_t i) const {
-  auto at = [&](const std::string& c) {
-    return trace_.Has(c) ? static_cast<int>(std::lround(trace_.Column(c)[i])) : 0;
-  };
+  const trace::TraceRecord r = reader_.At(i);
   char line[160];
-  const int state = at("task/state");
-  std::snprintf(line, sizeof(line), "t = %.2f s   %s%s%s   (replay)", trace_.time()[i],
-                std::string(PhaseName(at("task/phase"))).c_str(), state > 0 ? "  S" : "",
+  const int state = TraceCode(r.state);
+  std::snprintf(line, sizeof(line), "t = %.2f s   %s%s%s   (replay)", r.time,
+                std::string(PhaseName(TraceCode(r.phase))).c_str(), state > 0 ? "  S" : "",
                 state > 0 ? std::to_string(state).c_str() : "");
   std::string fingers;
   for (Finger f : kAllFingers) {
-    const std::string p = std::string("finger/") + Letter(f) + "/";
+    const auto& c = r.finger[Index(f)];
     fingers += std::string(fingers.empty() ? "" : "   ") + Letter(f) + " " +
-               std::string(RoleName(static_cast<FingerRole>(at(p + "role")))) + "/" +
-               std::string(PrimitiveName(at(p + "primitive"))).substr(0, 4);  // fits 640 px
+               std::string(RoleName(static_cast<FingerRole>(TraceCode(c.role)))) + "/" +
+               std::string(PrimitiveName(TraceCode(c.primitive))).substr(0, 4);  // fits 640 px
   }
   return {line, fingers};
 }

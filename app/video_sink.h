@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/workbench.h"
+#include "core/trace/columns.h"
 #include "core/trace/trace_table.h"
 #include "render/overlay.h"
 #include "render/scene_renderer.h"
@@ -24,10 +25,10 @@ std::unique_ptr<FrameSink> MakeVideoSink(const sim::World& world, const scenario
 // the renderer options of a scenario's outputs (size, camera, frame rate, free camera aim)
 RenderOptions RenderOptionsOf(const scenario::Scenario& s);
 
-// the overlay of a live state: true contact forces on the object (mj_contactForce), pads
-// coloured by role, finger labels, object and target frames, HUD lines
+// the overlay of a live state: the true contact forces on the object (GroundTruth::contacts),
+// pads coloured by role, finger labels, object and target frames, HUD lines
 Overlay LiveOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
-                    const std::array<FingerRole, kNumFingers>& roles, const Pose& object,
+                    const std::array<FingerRole, kNumFingers>& roles, const sim::GroundTruth& truth,
                     const Pose* target, std::vector<std::string> hud);
 
 // a finished run's trace, put back into a world row by row (joint angles and the true object
@@ -52,9 +53,7 @@ class TraceReplay {
 
  private:
   const TraceTable& trace_;
-  std::array<const std::vector<double>*, kNumJoints> q_;
-  std::array<const std::vector<double>*, 7> pose_;  // x y z qw qx qy qz
-  const std::vector<double>* Col(const std::string& name) const;
+  trace::RecordReader reader_;
 };
 
 // storyboard caption of a moment: time, phase and regrasp state

@@ -16,6 +16,7 @@
 #include "app/video_sink.h"
 #include "app/workbench.h"
 #include "core/scenario/scenario.h"
+#include "core/sim/episode.h"
 #include "core/sim/world.h"
 #include "core/task/phases.h"
 #include "core/trace/trace_table.h"
@@ -49,11 +50,6 @@ constexpr char kKeyHelp[] =
     "H, F1      this help\n"
     "Esc        quit\n"
     "Slider     replay: click or drag it to scrub";
-
-Vec3 RotationVector(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.angle() * aa.axis();
-}
 
 // one sample of the plots: true and desired normal force per finger, rotation error
 struct PlotSample {
@@ -93,8 +89,8 @@ class LiveSource final : public Source {
     world_ = std::make_unique<sim::World>(s_);
     controller_ = MakeController(s_);
     tick_ = 0;
-    release_at_ = s_.object.human.release_time >= 0 ? s_.object.human.release_time : -1.0;
-    r_motion0_ = world_->Truth().object.linear();
+    human_ = std::make_unique<sim::HumanRelease>(s_.object.human);
+    rotation_ = std::make_unique<sim::TrueRotation>(world_->Truth().object.linear());
     plot_.clear();
     error_.clear();
     Tick(false);  // the controller's first command, without a physics step
@@ -115,7 +111,7 @@ class LiveSource final : public Source {
     std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", truth_.t, controller_->Describe().c_str());
     std::vector<std::string> lines = {hud};
     if (!error_.empty()) lines.push_back("stopped: " + error_);
-    return LiveOverlay(world_->model(), world_->data(), s_.outputs, roles, truth_.object,
+    return LiveOverlay(world_->model(), world_->data(), s_.outputs, roles, truth_,
                        cmd_.target_valid ? &cmd_.target : nullptr, lines);
   }
 
@@ -128,17 +124,10 @@ class LiveSource final : public Source {
       truth_ = world_->Truth();
       const SensorFrame frame = world_->Sense(truth_);
       if (tick_++ == 0) controller_->Reset(frame);
-      const bool was_active = cmd_.motion_active;
-      const int last_id = cmd_.motion_id;
       cmd_ = controller_->Step(frame);
       world_->SetJointTargets(cmd_.q_desired);
-      if (world_->human_holding()) {
-        if (s_.object.human.release_on_request && cmd_.release_object && release_at_ < 0)
-          release_at_ = truth_.t + s_.object.human.release_delay;
-        if (release_at_ >= 0 && truth_.t >= release_at_ - 1e-9) world_->ReleaseObject();
-      }
-      const Eigen::Matrix3d r = truth_.object.linear();
-      if (cmd_.motion_active && (!was_active || cmd_.motion_id != last_id)) r_motion0_ = r;
+      human_->Update(truth_, cmd_, world_.get());
+      rotation_->Update(truth_.object.linear(), cmd_);
       if (plot_.empty() || truth_.t >= plot_.back().t + kPlotPeriod - 1e-9) {
         PlotSample p;
         p.t = truth_.t;
@@ -147,9 +136,7 @@ class LiveSource final : public Source {
           p.desired[i] = cmd_.finger[i].force_desired;
         }
         p.rot_error =
-            cmd_.motion_active
-                ? (RotationVector(r * r_motion0_.transpose()) - cmd_.motion_rotation).norm()
-                : 0.0;
+            cmd_.motion_active ? (rotation_->since_motion() - cmd_.motion_rotation).norm() : 0.0;
         plot_.push_back(p);
         while (plot_.front().t < truth_.t - kPlotWindow) plot_.pop_front();
       }
@@ -165,8 +152,8 @@ class LiveSource final : public Source {
   sim::GroundTruth truth_;
   ControlCommand cmd_;
   long tick_ = 0;
-  double release_at_ = -1;
-  Eigen::Matrix3d r_motion0_ = Eigen::Matrix3d::Identity();
+  std::unique_ptr<sim::HumanRelease> human_;
+  std::unique_ptr<sim::TrueRotation> rotation_;
   std::deque<PlotSample> plot_;
   std::string error_;
 };
@@ -174,7 +161,11 @@ class LiveSource final : public Source {
 class ReplaySource final : public Source {
  public:
   ReplaySource(const scenario::Scenario& s, const std::string& trace_path, bool partial)
-      : s_(s), trace_(TraceTable::ReadCsv(trace_path, partial)), replay_(trace_), world_(s_) {
+      : s_(s),
+        trace_(TraceTable::ReadCsv(trace_path, partial)),
+        reader_(trace_),
+        replay_(trace_),
+        world_(s_) {
     if (trace_.rows() == 0) throw std::runtime_error(trace_path + ": the trace is empty");
     Seek(trace_.time().front());
   }
@@ -196,24 +187,16 @@ class ReplaySource final : public Source {
     std::vector<PlotSample> out;
     const size_t first = replay_.RowAt(t_ - kPlotWindow);
     const auto& time = trace_.time();
-    auto col = [&](const std::string& n, size_t i) {
-      return trace_.Has(n) ? trace_.Column(n)[i] : 0.0;
-    };
     for (size_t i = first; i <= row_; ++i) {
       if (!out.empty() && time[i] < out.back().t + kPlotPeriod - 1e-9) continue;
+      const trace::TraceRecord r = reader_.At(i);
       PlotSample p;
       p.t = time[i];
       for (int f = 0; f < kNumFingers; ++f) {
-        const std::string c = std::string("finger/") + kFingerLetter[f] + "/";
-        p.force[f] = col(c + "force_true", i);
-        p.desired[f] = col(c + "force_des", i);
+        p.force[f] = r.finger[f].force_true;
+        p.desired[f] = r.finger[f].force_des;
       }
-      Vec3 err;
-      for (int k = 0; k < 3; ++k) {
-        const std::string a(1, "xyz"[k]);
-        err[k] = col("obj/true/rel_rot/" + a, i) - col("task/des_rot/" + a, i);
-      }
-      p.rot_error = err.norm();
+      p.rot_error = (r.rel_rot - r.des_rot).norm();
       out.push_back(p);
     }
     return out;
@@ -222,6 +205,7 @@ class ReplaySource final : public Source {
  private:
   scenario::Scenario s_;
   TraceTable trace_;
+  trace::RecordReader reader_;
   TraceReplay replay_;
   sim::World world_;
   double t_ = 0;

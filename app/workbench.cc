@@ -13,70 +13,15 @@
 #include "app/run_folder.h"
 #include "core/model/hand_model.h"
 #include "core/scenario/controller_yaml.h"
+#include "core/sim/episode.h"
 #include "core/sim/scene_builder.h"
+#include "core/trace/columns.h"
 #include "core/trace/metrics.h"
 #include "core/trace/trace_writer.h"
 
 namespace inhand::app {
 namespace fs = std::filesystem;
 namespace {
-
-Vec3 RotationVector(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.angle() * aa.axis();
-}
-
-// the columns of trace.csv (core/trace/COLUMNS.md), in one place
-struct TraceColumns {
-  int pos, quat, vel, angvel, rel_rot, cum_rot, est_pos, est_quat, tgt_pos, tgt_quat, des_rot,
-      des_trans, active, motion_id, state, phase, fault, pending, holding, other;
-  struct Finger {
-    int contact, force, force_true, force_des, point, point_true, role, primitive;
-  };
-  std::array<Finger, kNumFingers> f;
-  std::array<int, kNumJoints> q, q_des;
-
-  explicit TraceColumns(TraceWriter& w) {
-    pos = w.AddVec3("obj/true/pos");
-    quat = w.AddQuat("obj/true/quat");
-    vel = w.AddVec3("obj/true/vel");
-    angvel = w.AddVec3("obj/true/angvel");
-    rel_rot = w.AddVec3("obj/true/rel_rot");
-    cum_rot = w.AddVec3("obj/true/cum_rot");
-    est_pos = w.AddVec3("obj/est/pos");
-    est_quat = w.AddQuat("obj/est/quat");
-    tgt_pos = w.AddVec3("obj/target/pos");
-    tgt_quat = w.AddQuat("obj/target/quat");
-    des_rot = w.AddVec3("task/des_rot");
-    des_trans = w.AddVec3("task/des_trans");
-    active = w.Add("task/motion_active");
-    motion_id = w.Add("task/motion_id");
-    state = w.Add("task/state");
-    phase = w.Add("task/phase");
-    fault = w.Add("task/fault");
-    pending = w.Add("task/pending");
-    for (inhand::Finger fi : kAllFingers) {
-      const std::string p = std::string("finger/") + Letter(fi) + "/";
-      auto& c = f[Index(fi)];
-      c.contact = w.Add(p + "contact");
-      c.force = w.Add(p + "force");
-      c.force_true = w.Add(p + "force_true");
-      c.force_des = w.Add(p + "force_des");
-      c.point = w.AddVec3(p + "point");
-      c.point_true = w.AddVec3(p + "point_true");
-      c.role = w.Add(p + "role");
-      c.primitive = w.Add(p + "primitive");
-    }
-    for (int k = 0; k < kNumJoints; ++k) {
-      const std::string p = std::string("joint/") + kFingerLetter[k / kJointsPerFinger] +
-                            std::to_string(k % kJointsPerFinger) + "/";
-      q[k] = w.Add(p + "q");
-      q_des[k] = w.Add(p + "q_des");
-    }
-    holding = w.Add("human/holding");
-    other = w.Add("contact/other");
-  }
-};
 
 class Progress {
  public:
@@ -129,6 +74,156 @@ std::string HostName() {
   char buf[256] = "";
   if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown host";
   return buf;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string FolderHolder(const RunOptions& options, const std::string& started) {
+  return "pid " + std::to_string(getpid()) + " on " + HostName() + " since " + started +
+         (options.command_line.empty() ? "" : ": " + options.command_line);
+}
+
+// the run's streams and what is made from them: the trace (its rows feed the metrics), the
+// video, and at the end metrics.json and the figures; or, for a run that did not finish, the
+// partial trace and video and no metrics
+class RunOutputs {
+ public:
+  RunOutputs(const scenario::Scenario& s, const RunOptions& options, const fs::path& dir)
+      : s_(s), options_(options), dir_(dir) {}
+
+  // the scene (with the initial state as a keyframe), the resolved scenario; the streams
+  void Open(const sim::World& world, const std::string& xml) {
+    WriteFileAtomically(dir_ / "scene.xml", SceneWithInitialKeyframe(xml, world));
+    WriteFileAtomically(dir_ / "scenario.resolved.yaml", s_.ResolvedYaml());
+    if (s_.outputs.video && options_.make_video)
+      video_ = options_.make_video(world, s_, dir_.string());
+    trace_ = std::make_unique<TraceWriter>((dir_ / "trace.csv").string());
+    trace::DeclareColumns(trace_.get());
+    MetricsOptions metrics_options;
+    metrics_options.timestep = s_.physics.timestep;
+    metrics_ = std::make_unique<MetricsAccumulator>(trace_->names(), metrics_options);
+  }
+
+  void Write(const trace::TraceRecord& record) {
+    trace::WriteRecord(record, trace_.get());
+    metrics_->Add(trace_->row());
+  }
+
+  // a video frame where one is due; the HUD says what the controller does
+  void Frame(FrameContext f, const Controller& controller) {
+    if (!video_ || f.truth.t + 1e-9 < next_frame_) return;
+    char hud[160];
+    std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", f.truth.t, controller.Describe().c_str());
+    f.hud = hud;
+    video_->OnFrame(f);
+    next_frame_ += 1.0 / s_.outputs.fps;
+  }
+
+  // complete: trace, video, metrics, figures; interrupted: the complete rows and a playable
+  // video up to here, no metrics or figures
+  void Finish(RunResult* result, nlohmann::ordered_json* manifest) {
+    if (result->signal) {
+      trace_->ClosePartial();
+      if (video_) CloseVideoAsPartial(std::move(video_));
+      result->status = "interrupted";
+      (*manifest)["signal"] = SignalName(result->signal);
+      char t[48];
+      std::snprintf(t, sizeof(t), " at t=%.3f s", result->simulated_seconds);
+      result->error = "interrupted by " + SignalName(result->signal) + t;
+      return;
+    }
+    const std::string trace_path = trace_->Finalize();
+    if (video_) {
+      video_->Close();
+      video_.reset();
+    }
+    result->metrics = metrics_->Values();
+    result->outcome = metrics_->outcome();
+    result->state_sequence = metrics_->StateSequence();
+    WriteFileAtomically(dir_ / "metrics.json",
+                        MetricsJson(result->metrics, result->state_sequence));
+    if (s_.outputs.figures && options_.figures && options_.make_figures)
+      options_.make_figures(trace_path, (dir_ / "figures").string());
+    result->ok = true;
+    result->status = "complete";
+  }
+
+  // failed: whatever was written stays under its partial name; no metrics.json
+  void Fail(const std::string& error, RunResult* result) {
+    result->ok = false;
+    result->status = "failed";
+    result->error = error;
+    if (video_) {
+      try {
+        CloseVideoAsPartial(std::move(video_));
+      } catch (const std::exception& e) {
+        log().debug("closing the video of a failed run: {}", e.what());
+      }
+    }
+    if (trace_) trace_->Abandon();
+    std::error_code ec;
+    fs::remove(dir_ / "metrics.json", ec);
+  }
+
+ private:
+  const scenario::Scenario& s_;
+  const RunOptions& options_;
+  const fs::path dir_;
+  std::unique_ptr<FrameSink> video_;
+  std::unique_ptr<TraceWriter> trace_;
+  std::unique_ptr<MetricsAccumulator> metrics_;
+  double next_frame_ = 0.0;
+};
+
+nlohmann::ordered_json StartManifest(const scenario::Scenario& s, const RunOptions& options,
+                                     const std::string& started) {
+  nlohmann::ordered_json manifest;
+  manifest["status"] = "running";
+  manifest["scenario"] = s.file;
+  manifest["name"] = s.name;
+  manifest["seed"] = s.seed;
+  manifest["duration"] = s.duration;
+  manifest["started_utc"] = started;
+  manifest["command_line"] = options.command_line;
+  manifest["overrides"] = options.overrides;
+  manifest["pid"] = getpid();
+  manifest["host"] = HostName();
+  manifest["git_revision"] = GitRevision();
+  manifest["inhand_version"] = INHAND_VERSION;
+  manifest["mujoco_version"] = mj_versionString();
+  manifest["eigen_version"] = EigenVersion();
+  manifest["compiler"] = CompilerName();
+  return manifest;
+}
+
+// the manifest's last write: how the run ended, its outcome, times and files
+void EndManifest(RunFolder* folder, nlohmann::ordered_json* manifest, RunResult* result) {
+  nlohmann::ordered_json& m = *manifest;
+  m["status"] = result->status;
+  if (result->status == "complete") {
+    const Outcome& o = result->outcome;
+    m["outcome"] = {
+        {"status", o.status},
+        {"time_s", o.time < 0 ? nlohmann::json(nullptr) : nlohmann::json(o.time)},
+        {"reason", o.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.reason)}};
+  }
+  if (!result->error.empty())
+    m[result->status == "interrupted" ? "reason" : "error"] = result->error;
+  m["finished_utc"] = UtcNow();
+  m["simulated_seconds"] = result->simulated_seconds;
+  m["physics_steps"] = result->steps;
+  m["wall_seconds"] = result->wall_seconds;
+  m["files"] = folder->Files();
+  try {
+    folder->WriteManifest(m.dump(2) + "\n", true);
+  } catch (const IoError& e) {
+    // the "running" manifest stays: the folder still says it did not finish
+    result->ok = false;
+    result->status = "failed";
+    result->error = (result->error.empty() ? "" : result->error + "; then ") + e.what();
+  }
 }
 
 }  // namespace
@@ -204,130 +299,36 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
   result.out_dir = options.out_dir;
   const fs::path dir(options.out_dir);
   const std::string started = UtcNow();
-  RunFolder folder(dir,
-                   "pid " + std::to_string(getpid()) + " on " + HostName() + " since " + started +
-                       (options.command_line.empty() ? "" : ": " + options.command_line),
-                   options.replace_existing);
+  RunFolder folder(dir, FolderHolder(options, started), options.replace_existing);
   const auto wall_start = std::chrono::steady_clock::now();
-
-  nlohmann::ordered_json manifest;
-  manifest["status"] = "running";
-  manifest["scenario"] = s.file;
-  manifest["name"] = s.name;
-  manifest["seed"] = s.seed;
-  manifest["duration"] = s.duration;
-  manifest["started_utc"] = started;
-  manifest["command_line"] = options.command_line;
-  manifest["overrides"] = options.overrides;
-  manifest["pid"] = getpid();
-  manifest["host"] = HostName();
-  manifest["git_revision"] = GitRevision();
-  manifest["inhand_version"] = INHAND_VERSION;
-  manifest["mujoco_version"] = mj_versionString();
-  manifest["eigen_version"] = EigenVersion();
-  manifest["compiler"] = CompilerName();
+  nlohmann::ordered_json manifest = StartManifest(s, options, started);
   // first: a run killed at any later point leaves a folder that says it did not finish
   folder.WriteManifest(manifest.dump(2) + "\n", false);
-
-  std::unique_ptr<TraceWriter> trace;
-  std::unique_ptr<FrameSink> video;
+  RunOutputs out(s, options, dir);
   try {
     // everything that can fail on bad input fails here, before the first step
     auto controller = MakeController(s);
     const std::string xml = sim::BuildSceneXml(s);
     sim::World world(s, xml);
-    WriteFileAtomically(dir / "scene.xml", SceneWithInitialKeyframe(xml, world));
-    WriteFileAtomically(dir / "scenario.resolved.yaml", s.ResolvedYaml());
-    if (s.outputs.video && options.make_video) video = options.make_video(world, s, dir.string());
-
-    trace = std::make_unique<TraceWriter>((dir / "trace.csv").string());
-    const TraceColumns c(*trace);
-    MetricsOptions metrics_options;
-    metrics_options.timestep = s.physics.timestep;
-    MetricsAccumulator metrics(trace->names(), metrics_options);
-
+    out.Open(world, xml);
+    sim::HumanRelease human(s.object.human);
+    sim::TrueRotation rotation(world.Truth().object.linear());
     const int substeps = s.steps_per_control();
-    const double control_dt = substeps * s.physics.timestep;
-    const long ticks = std::lround(s.duration / control_dt);
+    const long ticks = std::lround(s.duration / (substeps * s.physics.timestep));
     Progress progress(options.progress, s.duration);
-    double release_at = s.object.human.release_time >= 0 ? s.object.human.release_time : -1.0;
-    Eigen::Matrix3d r_prev = world.Truth().object.linear(), r_motion0 = r_prev;
-    Vec3 cum = Vec3::Zero();
-    bool was_active = false;
-    int last_motion_id = 0;
-    double next_frame = 0.0;
     for (long tick = 0; tick <= ticks; ++tick) {
       const sim::GroundTruth truth = world.Truth();
       const SensorFrame frame = world.Sense(truth);
       if (tick == 0) controller->Reset(frame);
       const ControlCommand cmd = controller->Step(frame);
       world.SetJointTargets(cmd.q_desired);
-
-      // the human lets go at a set time, or once the controller reports a stable grasp
-      if (world.human_holding()) {
-        if (s.object.human.release_on_request && cmd.release_object && release_at < 0)
-          release_at = truth.t + s.object.human.release_delay;
-        if (release_at >= 0 && truth.t >= release_at - 1e-9) world.ReleaseObject();
-      }
-
-      // ground-truth rotations: since the motion started, and accumulated since t = 0
-      const Eigen::Matrix3d r = truth.object.linear();
-      if (cmd.motion_active && (!was_active || cmd.motion_id != last_motion_id)) r_motion0 = r;
-      was_active = cmd.motion_active;
-      last_motion_id = cmd.motion_id;
-      cum += RotationVector(r * r_prev.transpose());
-      r_prev = r;
-
+      human.Update(truth, cmd, &world);
+      rotation.Update(truth.object.linear(), cmd);
       // the last row is always written: it carries how the run ended
       const bool last = tick == ticks || controller->Done();
-      if (tick % s.outputs.trace_decimation == 0 || last) {
-        TraceWriter& w = *trace;
-        w.Set(0, truth.t);
-        w.SetVec3(c.pos, truth.object.translation());
-        w.SetQuat(c.quat, Quat(truth.object.linear()));
-        w.SetVec3(c.vel, truth.linear_velocity);
-        w.SetVec3(c.angvel, truth.angular_velocity);
-        w.SetVec3(c.rel_rot,
-                  cmd.motion_active ? RotationVector(r * r_motion0.transpose()) : Vec3::Zero());
-        w.SetVec3(c.cum_rot, cum);
-        w.SetVec3(c.est_pos, frame.object.pose.translation());
-        w.SetQuat(c.est_quat, Quat(frame.object.pose.linear()));
-        w.SetVec3(c.tgt_pos, cmd.target.translation());
-        w.SetQuat(c.tgt_quat, Quat(cmd.target.linear()));
-        w.SetVec3(c.des_rot, cmd.motion_rotation);
-        w.SetVec3(c.des_trans, cmd.motion_translation);
-        w.Set(c.active, cmd.motion_active);
-        w.Set(c.motion_id, cmd.motion_id);
-        w.Set(c.state, cmd.task_state);
-        w.Set(c.phase, cmd.task_phase);
-        w.Set(c.fault, cmd.fault);
-        w.Set(c.pending, cmd.pending);
-        for (int i = 0; i < kNumFingers; ++i) {
-          const auto& fc = c.f[i];
-          w.Set(fc.contact, frame.tactile[i].in_contact);
-          w.Set(fc.force, frame.tactile[i].force);
-          w.Set(fc.force_true, truth.pads[i].force);
-          w.Set(fc.force_des, cmd.finger[i].force_desired);
-          w.SetVec3(fc.point, frame.tactile[i].point);
-          w.SetVec3(fc.point_true, truth.pads[i].point);
-          w.Set(fc.role, static_cast<int>(cmd.finger[i].role));
-          w.Set(fc.primitive, cmd.finger[i].primitive);
-        }
-        for (int k = 0; k < kNumJoints; ++k) {
-          w.Set(c.q[k], truth.q[k]);
-          w.Set(c.q_des[k], cmd.q_desired[k]);
-        }
-        w.Set(c.holding, truth.human_holding);
-        w.Set(c.other, truth.other_contacts);
-        w.EndRow();
-        metrics.Add(w.row());
-      }
-      if (video && truth.t + 1e-9 >= next_frame) {
-        char hud[160];
-        std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", truth.t, controller->Describe().c_str());
-        video->OnFrame(FrameContext{world, truth, frame, cmd, hud});
-        next_frame += 1.0 / s.outputs.fps;
-      }
+      if (tick % s.outputs.trace_decimation == 0 || last)
+        out.Write(sim::Record(truth, rotation, frame, cmd));
+      out.Frame(FrameContext{world, truth, frame, cmd, ""}, *controller);
       progress.Update(truth.t);
       result.simulated_seconds = truth.t;
       if (last) break;
@@ -340,72 +341,12 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
     }
     progress.Done();
     result.simulated_seconds = world.time();
-
-    if (result.signal) {
-      // interrupted: the complete rows and a playable video up to here, no metrics or figures
-      trace->ClosePartial();
-      if (video) CloseVideoAsPartial(std::move(video));
-      result.status = "interrupted";
-      manifest["signal"] = SignalName(result.signal);
-      char t[48];
-      std::snprintf(t, sizeof(t), " at t=%.3f s", world.time());
-      result.error = "interrupted by " + SignalName(result.signal) + t;
-    } else {
-      // finalise: trace, video, metrics, figures, and the manifest last
-      const std::string trace_path = trace->Finalize();
-      if (video) {
-        video->Close();
-        video.reset();
-      }
-      result.metrics = metrics.Values();
-      result.outcome = metrics.outcome();
-      result.state_sequence = metrics.StateSequence();
-      WriteFileAtomically(dir / "metrics.json", MetricsJson(result.metrics, result.state_sequence));
-      if (s.outputs.figures && options.figures && options.make_figures)
-        options.make_figures(trace_path, (dir / "figures").string());
-      result.ok = true;
-      result.status = "complete";
-    }
+    out.Finish(&result, &manifest);
   } catch (const std::exception& e) {
-    result.ok = false;
-    result.status = "failed";
-    result.error = e.what();
-    if (video) {
-      try {
-        CloseVideoAsPartial(std::move(video));
-      } catch (const std::exception& e) {
-        log().debug("closing the video of a failed run: {}", e.what());
-      }
-    }
-    if (trace) trace->Abandon();
-    std::error_code ec;
-    fs::remove(dir / "metrics.json", ec);
+    out.Fail(e.what(), &result);
   }
-  result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  manifest["status"] = result.status;
-  if (result.status == "complete") {
-    const Outcome& o = result.outcome;
-    manifest["outcome"] = {
-        {"status", o.status},
-        {"time_s", o.time < 0 ? nlohmann::json(nullptr) : nlohmann::json(o.time)},
-        {"reason", o.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.reason)}};
-  }
-  if (!result.error.empty())
-    manifest[result.status == "interrupted" ? "reason" : "error"] = result.error;
-  manifest["finished_utc"] = UtcNow();
-  manifest["simulated_seconds"] = result.simulated_seconds;
-  manifest["physics_steps"] = result.steps;
-  manifest["wall_seconds"] = result.wall_seconds;
-  manifest["files"] = folder.Files();
-  try {
-    folder.WriteManifest(manifest.dump(2) + "\n", true);
-  } catch (const IoError& e) {
-    // the "running" manifest stays: the folder still says it did not finish
-    result.ok = false;
-    result.status = "failed";
-    result.error = (result.error.empty() ? "" : result.error + "; then ") + e.what();
-  }
+  result.wall_seconds = SecondsSince(wall_start);
+  EndManifest(&folder, &manifest, &result);
   return result;
 }
 

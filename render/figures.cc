@@ -7,9 +7,13 @@
 #include <tuple>
 
 #include "core/common/types.h"
+#include "core/trace/columns.h"
 
 namespace inhand {
 namespace {
+
+namespace tc = trace;
+using tc::Name;
 
 using plot::Axes;
 using plot::Color;
@@ -43,10 +47,6 @@ std::vector<double> Scaled(const std::vector<double>& v, double k) {
   std::vector<double> out(v.size());
   std::transform(v.begin(), v.end(), out.begin(), [k](double x) { return k * x; });
   return out;
-}
-
-std::string Col(char finger, const std::string& what) {
-  return std::string("finger/") + finger + "/" + what;
 }
 
 std::vector<Run> Runs(const std::vector<double>& time, const std::vector<double>& code) {
@@ -131,19 +131,21 @@ std::vector<double> CumulativeDesired(const std::vector<double>& des,
 }
 
 std::string Fig8aRotation(const TraceTable& t, Figure* fig, const FigureOptions& o) {
+  const std::string active_col = Name(tc::Col::kMotionActive);
   std::vector<std::string> need;
-  for (char a : kAxisName) {
-    need.push_back(std::string("obj/true/rel_rot/") + a);
-    need.push_back(std::string("task/des_rot/") + a);
+  for (int k = 0; k < 3; ++k) {
+    need.push_back(Name(tc::Col::kRelRot, 0, k));
+    need.push_back(Name(tc::Col::kDesRot, 0, k));
   }
-  if (!HasAll(t, need)) return "no obj/true/rel_rot or task/des_rot columns";
-  if (t.Has("task/motion_active") && AllZero(t.Column("task/motion_active")))
-    return "no object motion was ever active";
+  if (!HasAll(t, need))
+    return "no " + tc::GroupName(tc::Col::kRelRot) + " or " + tc::GroupName(tc::Col::kDesRot) +
+           " columns";
+  if (t.Has(active_col) && AllZero(t.Column(active_col))) return "no object motion was ever active";
   // the axis that moved most, by the desired motion
   int axis = -1;
   double most = 0.0;
   for (int k = 0; k < 3; ++k) {
-    for (double v : t.Column(std::string("task/des_rot/") + kAxisName[k])) {
+    for (double v : t.Column(Name(tc::Col::kDesRot, 0, k))) {
       if (std::abs(v) > most) {
         most = std::abs(v);
         axis = k;
@@ -156,17 +158,16 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig, const FigureOptions&
   Axes ax;
   ax.xlabel = kTimeLabel;
   ax.ylabel = o.degrees ? "rotation [deg]" : "rotation [rad]";
-  if (t.Has("task/motion_active"))
-    ax.phases = PhasesOf(t, "task/motion_active", [](int) { return std::string("motion"); });
+  if (t.Has(active_col))
+    ax.phases = PhasesOf(t, active_col, [](int) { return std::string("motion"); });
   for (Phase& ph : ax.phases) ph.color = kGrey;
-  const std::string des = std::string("task/des_rot/") + a,
-                    cum = std::string("obj/true/cum_rot/") + a;
-  const std::vector<double>* motion =
-      t.Has("task/motion_id") ? &t.Column("task/motion_id") : nullptr;
-  if (t.Has(cum) && motion && t.Has("task/motion_active")) {
+  const std::string des = Name(tc::Col::kDesRot, 0, axis), cum = Name(tc::Col::kCumRot, 0, axis);
+  const std::string motion_col = Name(tc::Col::kMotionId);
+  const std::vector<double>* motion = t.Has(motion_col) ? &t.Column(motion_col) : nullptr;
+  if (t.Has(cum) && motion && t.Has(active_col)) {
     // cumulative over every motion (a gait's cycles do not fall back to 0): the true rotation
     // integrated since the first motion began, against the summed desired rotation
-    const auto& active = t.Column("task/motion_active");
+    const auto& active = t.Column(active_col);
     int motions = 0;
     const std::vector<double> want = CumulativeDesired(t.Column(des), active, *motion, &motions);
     const auto first = std::find_if(active.begin(), active.end(), [](double v) { return v > 0.5; });
@@ -183,7 +184,7 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig, const FigureOptions&
     ax.series.push_back(Line(t, des, "desired", kBlack, unit, true));
     ax.series.push_back(
         Series{"actual (true)", t.time(),
-               Scaled(Unwrapped(t.Column(std::string("obj/true/rel_rot/") + a), motion), unit),
+               Scaled(Unwrapped(t.Column(Name(tc::Col::kRelRot, 0, axis)), motion), unit),
                plot::PaletteColor(0), 1.5, false});
   }
   *fig = Stacked("Fig. 8a: object rotation", {ax}, 360.0);
@@ -194,16 +195,18 @@ std::string Fig8aRotation(const TraceTable& t, Figure* fig, const FigureOptions&
 // position O' the controller steered to, dashed, where a motion was active
 std::string Fig8bPosition(const TraceTable& t, Figure* fig, const FigureOptions&) {
   std::vector<Axes> axes;
-  const std::vector<double>* active =
-      t.Has("task/motion_active") ? &t.Column("task/motion_active") : nullptr;
-  for (char a : kAxisName) {
-    const std::string est = std::string("obj/est/pos/") + a;
-    const std::string tru = std::string("obj/true/pos/") + a;
-    const std::string tgt = std::string("obj/target/pos/") + a;
-    if (!t.Has(est) || !t.Has(tru)) return "no obj/est/pos or obj/true/pos columns";
+  const std::string active_col = Name(tc::Col::kMotionActive);
+  const std::vector<double>* active = t.Has(active_col) ? &t.Column(active_col) : nullptr;
+  for (int k = 0; k < 3; ++k) {
+    const std::string est = Name(tc::Col::kEstPos, 0, k);
+    const std::string tru = Name(tc::Col::kObjPos, 0, k);
+    const std::string tgt = Name(tc::Col::kTargetPos, 0, k);
+    if (!t.Has(est) || !t.Has(tru))
+      return "no " + tc::GroupName(tc::Col::kEstPos) + " or " + tc::GroupName(tc::Col::kObjPos) +
+             " columns";
     Axes ax;
     ax.xlabel = kTimeLabel;
-    ax.ylabel = std::string(1, a) + " [mm]";
+    ax.ylabel = std::string(1, kAxisName[k]) + " [mm]";
     ax.series.push_back(Line(t, est, "noisy feedback (vision)", kFeedbackBlue, 1e3, false, 0.8));
     ax.series.push_back(Line(t, tru, "true (nominal)", kNominalRed, 1e3));
     if (t.Has(tgt) && active) {
@@ -221,12 +224,17 @@ std::string Fig8bPosition(const TraceTable& t, Figure* fig, const FigureOptions&
 
 std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig, const FigureOptions&) {
   std::vector<Axes> axes;
-  for (char f : kFingerLetter) {
-    const std::string role = Col(f, "role");
+  const int explore = static_cast<int>(FingerRole::kExplore);
+  for (int i = 0; i < kNumFingers; ++i) {
+    const char f = kFingerLetter[i];
+    const std::string role = Name(tc::Col::kRole, i), force = Name(tc::Col::kForce, i),
+                      force_true = Name(tc::Col::kForceTrue, i),
+                      force_des = Name(tc::Col::kForceDes, i);
     if (!t.Has(role)) continue;
     const auto& r = t.Column(role);
-    if (std::none_of(r.begin(), r.end(), [](double v) { return std::lround(v) == 2; })) continue;
-    if (!HasAll(t, {Col(f, "force_true"), Col(f, "force"), Col(f, "force_des")}))
+    if (std::none_of(r.begin(), r.end(), [&](double v) { return std::lround(v) == explore; }))
+      continue;
+    if (!HasAll(t, {force_true, force, force_des}))
       return std::string("finger ") + f + " explores but has no force columns";
     Axes ax;
     ax.title = std::string("finger ") + f;
@@ -234,11 +242,12 @@ std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig, const FigureO
     ax.ylabel = "normal force [N]";
     // shade where this finger explores
     for (const Run& run : Runs(t.time(), r))
-      if (run.value == 2) ax.phases.push_back({run.t0, run.t1, "explore", plot::PaletteColor(2)});
+      if (run.value == explore)
+        ax.phases.push_back({run.t0, run.t1, "explore", plot::PaletteColor(explore)});
     ax.extra_yticks = {kExploreForceTick};
-    ax.series.push_back(Line(t, Col(f, "force"), "sensed", kGrey, 1.0, false, 0.8));
-    ax.series.push_back(Line(t, Col(f, "force_true"), "true", plot::PaletteColor(0)));
-    ax.series.push_back(Line(t, Col(f, "force_des"), "desired", kBlack, 1.0, true));
+    ax.series.push_back(Line(t, force, "sensed", kGrey, 1.0, false, 0.8));
+    ax.series.push_back(Line(t, force_true, "true", plot::PaletteColor(0)));
+    ax.series.push_back(Line(t, force_des, "desired", kBlack, 1.0, true));
     axes.push_back(std::move(ax));
   }
   if (axes.empty()) return "no finger ever had the explore role";
@@ -247,22 +256,25 @@ std::string Fig9ExplorationForce(const TraceTable& t, Figure* fig, const FigureO
 }
 
 std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig, const FigureOptions&) {
-  if (!t.Has("task/state")) return "no task/state column";
-  if (AllZero(t.Column("task/state"))) return "the regrasp planner never ran (task/state = 0)";
+  const std::string state = Name(tc::Col::kState);
+  if (!t.Has(state)) return "no " + state + " column";
+  if (AllZero(t.Column(state))) return "the regrasp planner never ran (" + state + " = 0)";
   const std::vector<Phase> phases =
-      PhasesOf(t, "task/state", [](int v) { return "S" + std::to_string(v); });
+      PhasesOf(t, state, [](int v) { return "S" + std::to_string(v); });
   std::vector<Axes> axes;
-  for (char f : kFingerLetter) {
-    if (!HasAll(t, {Col(f, "force_true"), Col(f, "force_des")}))
-      return std::string("no force columns for finger ") + f;
+  for (int i = 0; i < kNumFingers; ++i) {
+    const char f = kFingerLetter[i];
+    const std::string force_true = Name(tc::Col::kForceTrue, i),
+                      force_des = Name(tc::Col::kForceDes, i);
+    if (!HasAll(t, {force_true, force_des})) return std::string("no force columns for finger ") + f;
     Axes ax;
     ax.title = std::string("finger ") + f;
     ax.xlabel = kTimeLabel;
     ax.ylabel = "force [N]";
     ax.extra_yticks = {kExploreForceTick};  // the explore level must be readable
     ax.phases = phases;
-    ax.series.push_back(Line(t, Col(f, "force_true"), "true", plot::PaletteColor(0)));
-    ax.series.push_back(Line(t, Col(f, "force_des"), "desired", kBlack, 1.0, true));
+    ax.series.push_back(Line(t, force_true, "true", plot::PaletteColor(0)));
+    ax.series.push_back(Line(t, force_des, "desired", kBlack, 1.0, true));
     ax.legend = axes.empty();
     axes.push_back(std::move(ax));
   }
@@ -275,15 +287,14 @@ std::string ContactForces(const TraceTable& t, Figure* fig, const FigureOptions&
   ax.xlabel = kTimeLabel;
   ax.ylabel = "true normal force [N]";
   for (int i = 0; i < kNumFingers; ++i) {
-    const std::string c = Col(kFingerLetter[i], "force_true");
-    const std::string d = Col(kFingerLetter[i], "force_des");
+    const std::string c = Name(tc::Col::kForceTrue, i), d = Name(tc::Col::kForceDes, i);
     if (t.Has(c))
       ax.series.push_back(Line(t, c, std::string(1, kFingerLetter[i]), plot::PaletteColor(i)));
     if (t.Has(d))
       ax.series.push_back(Line(t, d, std::string(1, kFingerLetter[i]) + " desired",
                                plot::PaletteColor(i), 1.0, true, 1.2));
   }
-  if (ax.series.empty()) return "no finger/X/force_true columns";
+  if (ax.series.empty()) return "no " + tc::GroupName(tc::Col::kForceTrue) + " columns";
   ax.ylabel = "normal force [N]: true solid, desired dashed";
   ax.extra_yticks = {kExploreForceTick};
   *fig = Stacked("Contact forces (ground truth against desired)", {ax}, 360.0);
@@ -292,20 +303,21 @@ std::string ContactForces(const TraceTable& t, Figure* fig, const FigureOptions&
 
 std::string ObjectPose(const TraceTable& t, Figure* fig, const FigureOptions&) {
   std::vector<Axes> axes;
-  for (const auto& [prefix, ylabel, scale] :
-       {std::tuple{"obj/true/pos/", "position [mm]", 1e3},
-        std::tuple{"obj/true/cum_rot/", "cumulative rotation [deg]", kRadToDeg}}) {
+  for (const auto& [group, ylabel, scale] :
+       {std::tuple{tc::Col::kObjPos, "position [mm]", 1e3},
+        std::tuple{tc::Col::kCumRot, "cumulative rotation [deg]", kRadToDeg}}) {
     Axes ax;
     ax.xlabel = kTimeLabel;
     ax.ylabel = ylabel;
     for (int k = 0; k < 3; ++k) {
-      const std::string c = std::string(prefix) + kAxisName[k];
+      const std::string c = Name(group, 0, k);
       if (t.Has(c))
         ax.series.push_back(Line(t, c, std::string(1, kAxisName[k]), plot::PaletteColor(k), scale));
     }
     if (!ax.series.empty()) axes.push_back(std::move(ax));
   }
-  if (axes.empty() || !t.Has("obj/true/pos/x")) return "no obj/true/pos columns";
+  if (axes.empty() || !t.Has(Name(tc::Col::kObjPos)))
+    return "no " + tc::GroupName(tc::Col::kObjPos) + " columns";
   *fig = Stacked("Object pose (ground truth)", std::move(axes), 200.0);
   return "";
 }

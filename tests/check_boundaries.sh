@@ -8,16 +8,23 @@
 #     includes core/scenario, core/sim, render/ or app/;
 #   - inside it the layers only look down: core/common includes no other layer, core/model only
 #     core/common, core/control never core/task (the task layer drives the local controller,
-#     not the other way round).
+#     not the other way round);
+#   - the controller library itself (core/common, core/model, core/control, core/task) never
+#     includes core/trace/: the trace and its ground-truth evaluator (metrics) sit above the
+#     controller (CMake target inhand_trace, not inhand_core), so a controller that read the
+#     evaluator, or the true values it is fed, cannot be written.
 set -u
 src="${1:?usage: check_boundaries.sh SOURCE_DIR [--self-test]}"
 if [ "${2:-}" = "--self-test" ]; then
-  # the check itself can fail: a planted MuJoCo include in the controller, or an upward include
-  # from the local controller into the task layer, must be reported
+  # the check itself can fail: a planted MuJoCo include in the controller, an upward include
+  # from the local controller into the task layer, or the evaluator included by the task layer,
+  # must be reported
   tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-  for plant in '#include <mujoco/mujoco.h>' '#include "core/task/primitives.h"'; do
+  for plant in 'core/control/pose_estimator.h:#include <mujoco/mujoco.h>' \
+               'core/control/pose_estimator.h:#include "core/task/primitives.h"' \
+               'core/task/primitives.h:#include "core/trace/metrics.h"'; do
     rm -rf "$tmp/core"; cp -r "$src/core" "$tmp/"
-    echo "$plant" >>"$tmp/core/control/pose_estimator.h"
+    echo "${plant#*:}" >>"$tmp/${plant%%:*}"
     if "$0" "$tmp" 2>/dev/null; then
       echo "self-test: a planted violation passed: $plant" >&2; exit 1
     fi
@@ -47,5 +54,7 @@ report "core/model includes a layer above it" \
   "$(grep -rnE "$inc"'core/(control|task|trace)/' core/model)"
 report "core/control includes the task layer above it" \
   "$(grep -rnE "$inc"'core/task/' core/control)"
+report "the controller library includes the trace or its ground-truth evaluator" \
+  "$(grep -rnE "$inc"'core/trace/' core/common core/model core/control core/task)"
 [ $status -eq 0 ] && echo "boundaries: ok"
 exit $status

@@ -8,6 +8,17 @@ constexpr std::array<std::string_view, 4> kPrimitiveNames = {"none", "position",
 
 }  // namespace
 
+Vec3 RotationVector(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+Eigen::Matrix3d RotationFromVector(const Vec3& r) {
+  const double a = r.norm();
+  if (a < 1e-15) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(a, r / a).toRotationMatrix();
+}
+
 bool FingerFromLetter(char c, Finger* out) {
   for (Finger f : kAllFingers) {
     if (Letter(f) == c) {

@@ -30,6 +30,10 @@ using Pose = Eigen::Isometry3d;  // homogeneous transform, as the paper uses
 using JointVector = Eigen::Matrix<double, kNumJoints, 1>;
 using FingerJoints = Eigen::Matrix<double, kJointsPerFinger, 1>;
 
+// rotation vector of a rotation matrix (log map) and back
+Vec3 RotationVector(const Eigen::Matrix3d& R);
+Eigen::Matrix3d RotationFromVector(const Vec3& r);
+
 // role of a finger in the grasp (paper §II.C, FIstate)
 enum class FingerRole : int { kFree = 0, kGrip = 1, kExplore = 2 };
 std::string_view RoleName(FingerRole r);

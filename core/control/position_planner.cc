@@ -6,17 +6,6 @@
 
 namespace inhand {
 
-Vec3 RotationVector(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
-}
-
-Eigen::Matrix3d RotationFromVector(const Vec3& r) {
-  const double a = r.norm();
-  if (a < 1e-15) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(a, r / a).toRotationMatrix();
-}
-
 Pose PositionPlanner::ObjectMotion(const Pose& O, const Pose& O_target) {
   return O.inverse() * O_target;
 }

@@ -83,8 +83,4 @@ class ObjectMotionProfile {
   Interpolation interpolation_ = Interpolation::kMinimumJerk;
 };
 
-// rotation vector of a rotation matrix (log map) and back
-Vec3 RotationVector(const Eigen::Matrix3d& R);
-Eigen::Matrix3d RotationFromVector(const Vec3& r);
-
 }  // namespace inhand

@@ -172,15 +172,20 @@ GroundTruth World::Truth() const {
   g.angular_velocity = g.object.linear() * w_local;
   for (int k = 0; k < kNumJoints; ++k) g.q[k] = d->qpos[joint_qpos_[k]];
   g.human_holding = human_holding();
-  // contacts: per pad, normal force and force-weighted point
+  // contacts of the object: each one's force, and per pad the normal force and the
+  // force-weighted point
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     int other = -1;
     if (c.geom1 == object_geom_) other = c.geom2;
     if (c.geom2 == object_geom_) other = c.geom1;
     if (other < 0) continue;
-    mjtNum f[6];
+    mjtNum f[6], world[3];
     mj_contactForce(m, d, i, f);
+    mju_rotVecMatT(world, f, c.frame);                         // contact frame -> world
+    const double sign = c.geom2 == object_geom_ ? 1.0 : -1.0;  // f is geom1's on geom2
+    g.contacts.push_back(
+        {Vec3(c.pos[0], c.pos[1], c.pos[2]), sign * Vec3(world[0], world[1], world[2])});
     const double fn = std::max(0.0, static_cast<double>(f[0]));
     bool pad = false;
     for (int p = 0; p < kNumFingers; ++p) {

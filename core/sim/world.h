@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/scenario/scenario.h"
 
@@ -43,13 +44,22 @@ struct PadTruth {
   Vec3 point = Vec3::Zero();  // force-weighted contact point, palm frame [m]
 };
 
+// one contact of the object: where, and the force on the object (normal and friction)
+struct ContactTruth {
+  Vec3 point = Vec3::Zero();  // palm (world) frame [m]
+  Vec3 force = Vec3::Zero();  // on the object, palm (world) frame [N]
+};
+
+// read once per control tick (World::Truth); the trace, the metrics and the video overlay
+// take their true values from here
 struct GroundTruth {
   double t = 0.0;
   Pose object = Pose::Identity();
   Vec3 linear_velocity = Vec3::Zero();   // world [m/s]
   Vec3 angular_velocity = Vec3::Zero();  // world [rad/s]
   std::array<PadTruth, kNumFingers> pads{};
-  int other_contacts = 0;  // object against hand geoms that are not fingertip pads
+  int other_contacts = 0;              // object against hand geoms that are not fingertip pads
+  std::vector<ContactTruth> contacts;  // every contact of the object (the pads' ones too)
   JointVector q = JointVector::Zero();
   bool human_holding = false;
 };

@@ -4,15 +4,13 @@
 #include <cstdio>
 
 #include "core/task/phases.h"
+#include "core/trace/columns.h"
 
 namespace inhand {
 namespace {
 
-Eigen::Matrix3d RotationFromVector(const Vec3& v) {
-  const double a = v.norm();
-  if (a < 1e-15) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(a, v / a).toRotationMatrix();
-}
+using trace::Name;
+namespace tc = trace;
 
 double GeodesicAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
@@ -44,26 +42,25 @@ double MetricNumber(const MetricList& m, const std::string& key) {
 
 MetricsAccumulator::MetricsAccumulator(const std::vector<std::string>& columns, MetricsOptions o)
     : options_(o), columns_(columns) {
-  pos_ = Col("obj/true/pos/x");
-  quat_ = Col("obj/true/quat/w");
-  rel_ = Col("obj/true/rel_rot/x");
-  des_rot_ = Col("task/des_rot/x");
-  des_trans_ = Col("task/des_trans/x");
-  active_ = Col("task/motion_active");
-  motion_id_ = Col("task/motion_id");
-  holding_ = Col("human/holding");
-  state_ = Col("task/state");
-  cum_ = Col("obj/true/cum_rot/x");
-  other_ = Col("contact/other");
-  phase_ = Col("task/phase");
-  fault_ = Col("task/fault");
-  pending_ = Col("task/pending");
+  pos_ = Col(Name(tc::Col::kObjPos));
+  quat_ = Col(Name(tc::Col::kObjQuat));
+  rel_ = Col(Name(tc::Col::kRelRot));
+  des_rot_ = Col(Name(tc::Col::kDesRot));
+  des_trans_ = Col(Name(tc::Col::kDesTrans));
+  active_ = Col(Name(tc::Col::kMotionActive));
+  motion_id_ = Col(Name(tc::Col::kMotionId));
+  holding_ = Col(Name(tc::Col::kHolding));
+  state_ = Col(Name(tc::Col::kState));
+  cum_ = Col(Name(tc::Col::kCumRot));
+  other_ = Col(Name(tc::Col::kOtherContacts));
+  phase_ = Col(Name(tc::Col::kPhase));
+  fault_ = Col(Name(tc::Col::kFault));
+  pending_ = Col(Name(tc::Col::kPending));
   for (Finger f : kAllFingers) {
-    const std::string p = std::string("finger/") + Letter(f) + "/";
-    force_true_[Index(f)] = Col(p + "force_true");
-    force_des_[Index(f)] = Col(p + "force_des");
-    role_[Index(f)] = Col(p + "role");
-    point_true_[Index(f)] = Col(p + "point_true/x");
+    force_true_[Index(f)] = Col(Name(tc::Col::kForceTrue, f));
+    force_des_[Index(f)] = Col(Name(tc::Col::kForceDes, f));
+    role_[Index(f)] = Col(Name(tc::Col::kRole, f));
+    point_true_[Index(f)] = Col(Name(tc::Col::kPointTrue, f));
   }
 }
 

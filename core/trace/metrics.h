@@ -1,6 +1,6 @@
 // Manipulation metrics from ground truth in a trace, never from what the controller believed:
 // fed one trace row at a time (bounded memory) during a run, or from a trace file afterwards;
-// both give the same numbers. Column names as in core/trace/COLUMNS.md.
+// both give the same numbers. Columns found by core/trace/columns.h (COLUMNS.md).
 //
 // The run's outcome, first of all:
 //   dropped         the object centre fell `drop_height` below its height at the release, or

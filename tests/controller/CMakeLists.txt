@@ -2,10 +2,16 @@
 # task description, regrasp FSM. Build in the controller-only configuration (no MuJoCo).
 add_executable(controller_test
   hand_model_test.cc planners_test.cc estimator_test.cc ik_test.cc composite_test.cc
-  primitives_test.cc metrics_test.cc
-  task_test.cc)
+  primitives_test.cc task_test.cc)
 target_link_libraries(controller_test PRIVATE inhand_core GTest::gtest_main)
 gtest_discover_tests(controller_test PROPERTIES LABELS controller)
+
+# the trace's column table (and COLUMNS.md against it) and the ground-truth evaluator: above
+# the controller library (inhand_trace), still without MuJoCo
+add_executable(trace_eval_test columns_test.cc metrics_test.cc)
+target_link_libraries(trace_eval_test PRIVATE inhand_trace GTest::gtest_main)
+target_compile_definitions(trace_eval_test PRIVATE INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}")
+gtest_discover_tests(trace_eval_test PROPERTIES LABELS controller)
 
 # the YAML side of the task description (needs yaml-cpp, so not in controller-only)
 if(TARGET inhand_scenario)
