@@ -122,45 +122,50 @@ TaskSpec ReadTask(const Reader& r) {
   if (!r.Has("type")) r.FailAt("type", "missing (one of hold, manipulate, regrasp, rotate, ctask)");
   const std::string type =
       r.Choice("type", "", {"hold", "manipulate", "regrasp", "rotate", "ctask"});
+  bool rotate = false;
   if (type == "hold") {
-    s.kind = TaskSpec::Kind::kHold;
+    HoldTask h;
     s.name = r.String("name", "hold");
-    s.duration = r.Double("duration", s.duration, Range::Closed(0, 600));
+    h.duration = r.Double("duration", h.duration, Range::Closed(0, 600));
+    s.task = h;
   } else if (type == "manipulate") {
-    s.kind = TaskSpec::Kind::kManipulate;
+    ManipulateTask m;
     s.name = r.String("name", "manipulate");
-    s.motion = ReadMotion(r, &s.interpolation);
-    if (s.motion.empty()) r.FailAt("motion", "missing (a list of waypoints is required)");
-    s.fingers = ReadFingerSet(r, "fingers");
-    s.settle = r.Double("settle", s.settle, Range::Closed(0, 60));
+    m.motion = ReadMotion(r, &m.interpolation);
+    if (m.motion.empty()) r.FailAt("motion", "missing (a list of waypoints is required)");
+    m.fingers = ReadFingerSet(r, "fingers");
+    m.settle = r.Double("settle", m.settle, Range::Closed(0, 60));
+    s.task = m;
   } else if (type == "regrasp") {
-    s.kind = TaskSpec::Kind::kRegrasp;
+    RegraspTask g;
     s.name = r.String("name", "regrasp");
-    s.regrasp.cycles = r.Int("cycles", s.regrasp.cycles, Range::Closed(1, 1000));
-    s.regrasp.rotate_in_s1 = r.Bool("rotate_in_s1", s.regrasp.rotate_in_s1);
-    s.step_rotation = r.Vector3("step_rotation", s.step_rotation, Range::Closed(-1, 1));
-    s.step_duration = r.Double("step_duration", s.step_duration, Range::OpenClosed(0, 60));
-    s.action_timeout = r.Double("action_timeout", s.action_timeout, Range::OpenClosed(0, 60));
+    g.regrasp.cycles = r.Int("cycles", g.regrasp.cycles, Range::Closed(1, 1000));
+    g.regrasp.rotate_in_s1 = r.Bool("rotate_in_s1", g.regrasp.rotate_in_s1);
+    g.step_rotation = r.Vector3("step_rotation", g.step_rotation, Range::Closed(-1, 1));
+    g.step_duration = r.Double("step_duration", g.step_duration, Range::OpenClosed(0, 60));
+    g.action_timeout = r.Double("action_timeout", g.action_timeout, Range::OpenClosed(0, 60));
+    s.task = g;
   } else if (type == "rotate") {
     // the finger gait derived from the commanded rotation (core/task/gait_plan.h)
-    s.kind = TaskSpec::Kind::kRegrasp;
-    s.rotate = true;
+    RegraspTask g;
+    g.rotate = rotate = true;
     s.name = r.String("name", "rotate");
     if (!r.Has("axis")) r.FailAt("axis", "missing (the rotation axis, palm frame)");
-    s.command.axis = r.Vector3("axis", Vec3::UnitX(), Range::Closed(-1e3, 1e3));
-    if (!(s.command.axis.norm() > 1e-9)) r.FailAt("axis", "must not be zero");
-    s.command.angle = r.Double("angle", s.command.angle, Range::Closed(-1000, 1000));
-    if (s.command.angle == 0) r.FailAt("angle", "must not be zero");
-    s.command.rate = r.Double("rate", s.command.rate, Range::OpenClosed(0, 10));
-    s.action_timeout = r.Double("action_timeout", s.action_timeout, Range::OpenClosed(0, 60));
+    g.command.axis = r.Vector3("axis", Vec3::UnitX(), Range::Closed(-1e3, 1e3));
+    if (!(g.command.axis.norm() > 1e-9)) r.FailAt("axis", "must not be zero");
+    g.command.angle = r.Double("angle", g.command.angle, Range::Closed(-1000, 1000));
+    if (g.command.angle == 0) r.FailAt("angle", "must not be zero");
+    g.command.rate = r.Double("rate", g.command.rate, Range::OpenClosed(0, 10));
+    g.action_timeout = r.Double("action_timeout", g.action_timeout, Range::OpenClosed(0, 60));
+    s.task = g;
   } else {
-    s.kind = TaskSpec::Kind::kCTask;
-    s.ctask = ReadCTask(r);
-    s.name = s.ctask.name.empty() ? "ctask" : s.ctask.name;
+    CTask c = ReadCTask(r);
+    s.name = c.name.empty() ? "ctask" : c.name;
+    s.task = std::move(c);
   }
   // default: the task's nominal time plus a margin (in the resolved file; a rotate task's
   // is known once its gait is planned)
-  if (!(s.kind == TaskSpec::Kind::kRegrasp && s.rotate) || r.Has("timeout"))
+  if (!rotate || r.Has("timeout"))
     s.timeout = r.Double("timeout", DefaultTimeout(s), Range::OpenClosed(0, 1e5));
   r.Finish();
   return s;

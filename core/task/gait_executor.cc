@@ -4,7 +4,8 @@
 
 namespace inhand {
 
-GaitPlan PlanTaskGait(const HandModel& model, const ManipulationConfig& config, const TaskSpec& s) {
+GaitPlan PlanTaskGait(const HandModel& model, const ManipulationConfig& config,
+                      const RegraspTask& s) {
   const RotationCommand c =
       s.rotate ? s.command : CommandOfSteps(s.step_rotation, s.regrasp.cycles, s.step_duration);
   Vec3 centroid = Vec3::Zero();
@@ -59,7 +60,7 @@ CTask CompileAction(const RegraspAction& a, const Vec3& here, const Vec3& comfor
   return t;
 }
 
-void GaitExecutor::Start(TaskContext* ctx, const TaskSpec& s, const GaitPlan& grasp_gait,
+void GaitExecutor::Start(TaskContext* ctx, const RegraspTask& s, const GaitPlan& grasp_gait,
                          const SensorFrame& frame) {
   spec_ = &s;
   gait_ = PlanTaskGait(*ctx->model, *ctx->config, s);
@@ -98,7 +99,7 @@ void GaitExecutor::StartAction(TaskContext* ctx, const SensorFrame& frame) {
 }
 
 bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
-  const TaskSpec& s = *spec_;
+  const RegraspTask& s = *spec_;
   if (regrasp_.done()) {
     // back in S1 (all grip) after the last grip action: hold there a moment before the next
     // task, so the plan's final state is a state the hand was in, not just a label

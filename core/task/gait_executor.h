@@ -24,7 +24,8 @@
 namespace inhand {
 
 // the gait a regrasp task asks for, planned from the set (neutral) grasp
-GaitPlan PlanTaskGait(const HandModel& model, const ManipulationConfig& config, const TaskSpec& s);
+GaitPlan PlanTaskGait(const HandModel& model, const ManipulationConfig& config,
+                      const RegraspTask& s);
 
 // action `a` as a CTask: the explorer's PTask starts exploring `here` (where it is), slides back
 // to `comfortable` or grips again; the other fingers grip, manipulating where they hold the
@@ -37,7 +38,7 @@ class GaitExecutor {
  public:
   // plans the gait and starts the first action. `grasp_gait`: the gait the grasp was taken for
   // (its offsets are turned back from the contacts the hand holds at)
-  void Start(TaskContext* ctx, const TaskSpec& s, const GaitPlan& grasp_gait,
+  void Start(TaskContext* ctx, const RegraspTask& s, const GaitPlan& grasp_gait,
              const SensorFrame& frame);
   // true once the last action is done and the hand has held in S1 for final_hold
   bool Step(TaskContext* ctx, const SensorFrame& frame);
@@ -53,7 +54,7 @@ class GaitExecutor {
   // rotate tasks: the next rotation steps shortened by what the last period waited
   void AdaptStepDuration(const TaskContext& ctx, double t);
 
-  const TaskSpec* spec_ = nullptr;
+  const RegraspTask* spec_ = nullptr;
   GaitPlan gait_;
   RegraspPlanner regrasp_;
   int periods_ = 0;

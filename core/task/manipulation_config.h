@@ -6,6 +6,7 @@
 #include <array>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/control/local_controller.h"
@@ -34,21 +35,24 @@ struct GraspConfig {
   JointVector posture = JointVector::Zero();  // IK null-space posture during the approach
 };
 
-struct TaskSpec {
-  enum class Kind { kHold, kManipulate, kRegrasp, kCTask };
-  Kind kind = Kind::kHold;
-  std::string name;
-  double duration = 1.0;  // hold [s]
-  // the task running longer than this is a fault [s]; < 0: its nominal time (DefaultTimeout,
-  // for a rotate task once its gait is planned)
-  double timeout = -1.0;
-  // manipulate
+// the task kinds (TaskSpec::task)
+struct HoldTask {
+  double duration = 1.0;  // [s]
+};
+
+// the object-centred composite action: a desired object motion, carried out by a set of
+// manipulating fingers, then a settling hold
+struct ManipulateTask {
   std::vector<MotionWaypoint> motion;
   Interpolation interpolation = Interpolation::kMinimumJerk;
   std::set<Finger> fingers = {Finger::kThumb, Finger::kFore, Finger::kMiddle, Finger::kRing};
   double settle = 0.5;  // hold after the motion [s]
-  // regrasp: fixed steps (step_rotation per rotation action, 4 x cycles of them) or, with
-  // `rotate`, the command in the user's terms; the gait (GaitPlan) is derived from either
+};
+
+// the finger gait (regrasp FSM): fixed steps (step_rotation per rotation action, 4 x cycles of
+// them) or, with `rotate`, the command in the user's terms; the gait (GaitPlan) is derived from
+// either
+struct RegraspTask {
   RegraspConfig regrasp;
   Vec3 step_rotation = Vec3(0.17, 0, 0);  // object rotation per rotate action, palm axes [rad]
   double step_duration = 1.0;             // [s]
@@ -56,8 +60,21 @@ struct TaskSpec {
   RotationCommand command;
   double action_timeout = 3.0;  // a guard gives up waiting after this [s]
   double final_hold = 0.5;      // in S1 after the last action, before the next task [s]
-  // ctask
-  CTask ctask;
+};
+
+// a structural task (CTask) runs as it is
+struct TaskSpec {
+  std::string name;
+  // the task running longer than this is a fault [s]; < 0: its nominal time (DefaultTimeout,
+  // for a rotate task once its gait is planned)
+  double timeout = -1.0;
+  std::variant<HoldTask, ManipulateTask, RegraspTask, CTask> task;
+};
+
+// a std::visit visitor made of lambdas, one per kind
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
 };
 
 struct ManipulationConfig {

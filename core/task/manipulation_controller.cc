@@ -19,8 +19,9 @@ void ManipulationController::Reset(const SensorFrame& first) {
   // the grasp is taken at the comfortable contacts of the first gait task, if there is one
   GaitPlan grasp_gait;
   for (const TaskSpec& s : config_.tasks) {
-    if (s.kind != TaskSpec::Kind::kRegrasp) continue;
-    grasp_gait = PlanTaskGait(*ctx_.model, config_, s);
+    const auto* regrasp = std::get_if<RegraspTask>(&s.task);
+    if (!regrasp) continue;
+    grasp_gait = PlanTaskGait(*ctx_.model, config_, *regrasp);
     break;
   }
   handover_.Reset(&ctx_, grasp_gait, first);

@@ -9,38 +9,37 @@ namespace {
 // settling a motion may need, short enough that a hung run ends within seconds of it [s]
 constexpr double kTaskTimeoutMargin = 10.0;
 
+double MotionDuration(const std::vector<MotionWaypoint>& motion) {
+  double d = 0.0;
+  for (const MotionWaypoint& w : motion) d += w.duration;
+  return d;
+}
+
 }  // namespace
 
 double DefaultTimeout(const TaskSpec& task, int periods_known, double step_duration) {
-  if (step_duration < 0) step_duration = task.step_duration;
-  double nominal = 0.0;
-  switch (task.kind) {
-    case TaskSpec::Kind::kHold:
-      nominal = task.duration;
-      break;
-    case TaskSpec::Kind::kManipulate:
-      for (const MotionWaypoint& w : task.motion) nominal += w.duration;
-      nominal += task.settle;
-      break;
-    case TaskSpec::Kind::kRegrasp: {
-      // every action at its own timeout: the FSM plan has at most 4 actions per explorer
-      // period; a rotate task's periods are known once its gait is planned (at its start)
-      const int periods = periods_known >= 0 ? periods_known : task.regrasp.cycles * kNumFingers;
-      nominal = periods * 4 * (task.action_timeout + step_duration) + task.final_hold;
-      break;
-    }
-    case TaskSpec::Kind::kCTask: {
-      for (const MotionWaypoint& w : task.ctask.motion) nominal += w.duration;
-      double longest = 0.0;
-      for (const auto& seq : task.ctask.fingers) {
-        double sum = 0.0;
-        for (const PTask& p : seq) sum += p.duration;
-        longest = std::max(longest, sum);
-      }
-      nominal += longest;
-      break;
-    }
-  }
+  const double nominal = std::visit(
+      Overloaded{
+          [](const HoldTask& h) { return h.duration; },
+          [](const ManipulateTask& m) { return MotionDuration(m.motion) + m.settle; },
+          [&](const RegraspTask& r) {
+            // every action at its own timeout: the FSM plan has at most 4 actions per explorer
+            // period; a rotate task's periods are known once its gait is planned (at its start)
+            const int periods = periods_known >= 0 ? periods_known : r.regrasp.cycles * kNumFingers;
+            const double step = step_duration < 0 ? r.step_duration : step_duration;
+            return periods * 4 * (r.action_timeout + step) + r.final_hold;
+          },
+          [](const CTask& c) {
+            double longest = 0.0;
+            for (const auto& seq : c.fingers) {
+              double sum = 0.0;
+              for (const PTask& p : seq) sum += p.duration;
+              longest = std::max(longest, sum);
+            }
+            return MotionDuration(c.motion) + longest;
+          },
+      },
+      task.task);
   return nominal + kTaskTimeoutMargin;
 }
 
@@ -78,12 +77,10 @@ void TaskSequencer::StartTask(TaskContext* ctx, const SensorFrame& frame) {
   ctx->object.reset();
   // every task starts from a four-finger grip holding the set pose; a manipulate task's
   // fingers are the ones that move with the object
-  std::array<bool, kNumFingers> manipulating = {true, true, true, true};
-  if (index_ < tasks.size() && tasks[index_].kind == TaskSpec::Kind::kManipulate) {
-    manipulating.fill(false);
-    for (Finger f : tasks[index_].fingers) manipulating[Index(f)] = true;
-  }
-  for (int i = 0; i < kNumFingers; ++i) ctx->finger[i].primitive = ctx->Grip(manipulating[i]);
+  const ManipulateTask* manipulate =
+      index_ < tasks.size() ? std::get_if<ManipulateTask>(&tasks[index_].task) : nullptr;
+  for (Finger f : kAllFingers)
+    ctx->finger[Index(f)].primitive = ctx->Grip(!manipulate || manipulate->fingers.count(f));
   if (index_ >= tasks.size()) {
     phase_ = TaskPhase::kEnd;
     return;
@@ -92,22 +89,21 @@ void TaskSequencer::StartTask(TaskContext* ctx, const SensorFrame& frame) {
   task_timeout_ = s.timeout >= 0 ? s.timeout : DefaultTimeout(s);
   ctx->motion_base_rotation = ctx->motion_base_translation = Vec3::Zero();
   ++motion_id_;
-  phase_ = s.kind == TaskSpec::Kind::kHold ? TaskPhase::kHold : TaskPhase::kTask;
-  switch (s.kind) {
-    case TaskSpec::Kind::kHold:
-      break;
-    case TaskSpec::Kind::kManipulate:
-      ctx->StartMotion(s.motion, s.interpolation, s.fingers, frame.t);
-      break;
-    case TaskSpec::Kind::kRegrasp:
-      gait_.Start(ctx, s, grasp_gait_, frame);
-      if (s.timeout < 0) task_timeout_ = DefaultTimeout(s, gait_.periods(), gait_.step_duration());
-      regrasping_ = true;
-      break;
-    case TaskSpec::Kind::kCTask:
-      ctask_.Start(ctx, s.ctask, frame);
-      break;
-  }
+  phase_ = std::holds_alternative<HoldTask>(s.task) ? TaskPhase::kHold : TaskPhase::kTask;
+  std::visit(Overloaded{
+                 [](const HoldTask&) {},
+                 [&](const ManipulateTask& m) {
+                   ctx->StartMotion(m.motion, m.interpolation, m.fingers, frame.t);
+                 },
+                 [&](const RegraspTask& r) {
+                   gait_.Start(ctx, r, grasp_gait_, frame);
+                   if (s.timeout < 0)
+                     task_timeout_ = DefaultTimeout(s, gait_.periods(), gait_.step_duration());
+                   regrasping_ = true;
+                 },
+                 [&](const CTask& c) { ctask_.Start(ctx, c, frame); },
+             },
+             s.task);
 }
 
 void TaskSequencer::Fault(TaskContext* ctx, TaskFault fault) {
@@ -124,24 +120,18 @@ void TaskSequencer::Step(TaskContext* ctx, const SensorFrame& frame) {
   if (frame.t - task_t_ > task_timeout_) return Fault(ctx, TaskFault::kTask);
   if (replan_.TimedOut(*ctx, frame.t)) return Fault(ctx, TaskFault::kReplan);
   if (waiting) return;
-  const TaskSpec& s = ctx->config->tasks[index_];
-  bool done = false;
-  switch (s.kind) {
-    case TaskSpec::Kind::kHold:
-      done = frame.t - task_t_ >= s.duration;
-      break;
-    case TaskSpec::Kind::kManipulate:
-      if (!ctx->object->Done()) break;
-      if (settle_since_ < 0) settle_since_ = frame.t;
-      done = frame.t - settle_since_ >= s.settle;
-      break;
-    case TaskSpec::Kind::kRegrasp:
-      done = gait_.Step(ctx, frame);
-      break;
-    case TaskSpec::Kind::kCTask:
-      done = ctask_.Step(ctx, frame);
-      break;
-  }
+  const bool done =
+      std::visit(Overloaded{
+                     [&](const HoldTask& h) { return frame.t - task_t_ >= h.duration; },
+                     [&](const ManipulateTask& m) {
+                       if (!ctx->object->Done()) return false;
+                       if (settle_since_ < 0) settle_since_ = frame.t;
+                       return frame.t - settle_since_ >= m.settle;
+                     },
+                     [&](const RegraspTask&) { return gait_.Step(ctx, frame); },
+                     [&](const CTask&) { return ctask_.Step(ctx, frame); },
+                 },
+                 ctx->config->tasks[index_].task);
   if (done) NextTask(ctx, frame);
 }
 
