@@ -278,7 +278,7 @@ std::string SceneWithInitialKeyframe(const std::string& xml, const sim::World& w
 
 std::unique_ptr<Controller> MakeController(const scenario::Scenario& s) {
   const HandModel model = HandModel::FromUrdfFile(s.hand.urdf);
-  return scenario::BuildController(*s.controller, model);
+  return scenario::BuildController(s.controller, model);
 }
 
 std::string MetricsJson(const MetricList& metrics, const std::string& state_sequence) {

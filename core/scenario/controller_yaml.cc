@@ -1,23 +1,13 @@
 #include "core/scenario/controller_yaml.h"
 
-#include "core/task/joint_grasp.h"
-#include "core/task/manipulation_controller.h"
+#include <algorithm>
+
+#include "core/scenario/archive.h"
 
 namespace inhand::scenario {
 namespace {
 
-std::unique_ptr<Controller> BuildJointGrasp(const Reader& r, const HandModel& model) {
-  JointGraspConfig c;
-  c.q_close = r.JointMap("q_close", c.q_close);
-  c.close_speed = r.Double("close_speed", c.close_speed, Range::OpenClosed(0, 20));
-  c.grip_force = r.Double("grip_force", c.grip_force, Range::OpenClosed(0, 50));
-  c.force_gain = r.Double("force_gain", c.force_gain, Range::Closed(0, 100));
-  c.damping = r.Double("damping", c.damping, Range::OpenClosed(0, 1));
-  c.stable_tolerance = r.Double("stable_tolerance", c.stable_tolerance, Range::OpenClosed(0, 10));
-  c.stable_time = r.Double("stable_time", c.stable_time, Range::Closed(0, 60));
-  r.Finish();
-  return std::make_unique<JointGrasp>(c, model);
-}
+std::string LetterKey(Finger f) { return std::string(1, Letter(f)); }
 
 // keys of a per-finger mapping must be finger letters of this hand
 void CheckFingerKeys(const Reader& m) {
@@ -30,273 +20,315 @@ void CheckFingerKeys(const Reader& m) {
   }
 }
 
-std::set<Finger> ReadFingerSet(const Reader& r, const std::string& key) {
-  std::set<Finger> out;
-  for (const std::string& s : r.Strings(key, {"T", "F", "M", "R"})) {
+void VisitJointGrasp(Archive& a, JointGraspConfig* c) {
+  a.Visit("q_close", &c->q_close);
+  a.Visit("close_speed", &c->close_speed, Range::OpenClosed(0, 20));
+  a.Visit("grip_force", &c->grip_force, Range::OpenClosed(0, 50));
+  a.Visit("force_gain", &c->force_gain, Range::Closed(0, 100));
+  a.Visit("damping", &c->damping, Range::OpenClosed(0, 1));
+  a.Visit("stable_tolerance", &c->stable_tolerance, Range::OpenClosed(0, 10));
+  a.Visit("stable_time", &c->stable_time, Range::Closed(0, 60));
+}
+
+void VisitFingerSet(Archive& a, const std::string& key, std::set<Finger>* fingers) {
+  std::vector<std::string> names;
+  for (Finger f : *fingers) names.push_back(LetterKey(f));
+  a.Visit(key, &names);
+  if (!a.reading()) return;
+  fingers->clear();
+  for (const std::string& s : names) {
     Finger f;
     if (s.size() != 1 || !FingerFromLetter(s[0], &f))
-      r.FailAt(key, "'" + s + "' is not a finger of this hand (T, F, M, R)");
-    out.insert(f);
+      a.FailAt(key, "'" + s + "' is not a finger of this hand (T, F, M, R)");
+    fingers->insert(f);
   }
-  if (out.empty()) r.FailAt(key, "needs at least one finger");
-  return out;
+  if (fingers->empty()) a.FailAt(key, "needs at least one finger");
 }
 
-FIstate ReadFIstate(const Reader& r, const std::string& key, const FIstate& fallback) {
-  const Reader m = r.MapOr(key);
-  FIstate s;
-  s.in_contact = m.Bool("contact", fallback.in_contact);
-  const std::string role =
-      m.Choice("role", std::string(RoleName(fallback.role)), {"free", "grip", "explore"});
-  s.role = role == "free"   ? FingerRole::kFree
-           : role == "grip" ? FingerRole::kGrip
-                            : FingerRole::kExplore;
-  m.Finish();
-  return s;
+void VisitFIstate(Archive& a, FIstate* s) {
+  a.Visit("contact", &s->in_contact);
+  a.Enum("role", &s->role,
+         {{"free", FingerRole::kFree},
+          {"grip", FingerRole::kGrip},
+          {"explore", FingerRole::kExplore}});
 }
 
-std::vector<MotionWaypoint> ReadMotion(const Reader& r, Interpolation* interpolation) {
-  *interpolation = r.Choice("interpolation", "min_jerk", {"min_jerk", "linear"}) == "linear"
-                       ? Interpolation::kLinear
-                       : Interpolation::kMinimumJerk;
-  std::vector<MotionWaypoint> out;
-  for (const Reader& w : r.MapList("motion")) {
-    MotionWaypoint m;
-    m.rotation = w.Vector3("rotation", Vec3::Zero(), Range::Closed(-100, 100));
-    m.translation = w.Vector3("translation", Vec3::Zero(), Range::Closed(-0.1, 0.1));
-    m.duration = w.RequiredDouble("duration", Range::OpenClosed(0, 600));
-    w.Finish();
-    out.push_back(m);
-  }
-  return out;
+void VisitMotion(Archive& a, std::vector<MotionWaypoint>* motion, Interpolation* interpolation) {
+  a.Enum("interpolation", interpolation,
+         {{"min_jerk", Interpolation::kMinimumJerk}, {"linear", Interpolation::kLinear}});
+  a.List("motion", motion, [](Archive& w, MotionWaypoint* m) {
+    w.Visit("rotation", &m->rotation, Range::Closed(-100, 100));
+    w.Visit("translation", &m->translation, Range::Closed(-0.1, 0.1));
+    w.Require("duration", "a number");
+    w.Visit("duration", &m->duration, Range::OpenClosed(0, 600));
+  });
 }
 
-PTask ReadPTask(const Reader& r) {
-  PTask p;
-  p.name = r.String("name", "");
-  if (!r.Has("primitive"))
-    r.FailAt("primitive", "missing (one of none, position, composite, hybrid)");
-  const std::string prim = r.Choice("primitive", "", {"none", "position", "composite", "hybrid"});
-  PrimitiveFromName(prim, &p.primitive);
-  p.entry = ReadFIstate(r, "entry", FIstate{});
-  if (r.Has("until")) {
-    const std::string until =
-        r.Choice("until", "",
-                 {"contact", "lost_contact", "reached", "force_settled", "motion_done", "time"});
-    TransitionFromName(until, &p.transition);
+void VisitPTask(Archive& a, PTask* p) {
+  a.Visit("name", &p->name);
+  if (!a.Has("primitive"))
+    a.FailAt("primitive", "missing (one of none, position, composite, hybrid)");
+  std::string primitive(ToString(p->primitive));
+  a.Choice("primitive", &primitive, {"none", "position", "composite", "hybrid"});
+  PrimitiveFromName(primitive, &p->primitive);
+  a.Map("entry", [&](Archive& m) { VisitFIstate(m, &p->entry); });
+  // no `until`: no transition (Validate says whether the primitive needs one)
+  if (a.reading() ? a.Has("until") : p->transition != Transition::kNone) {
+    std::string until(TransitionName(p->transition));
+    a.Choice("until", &until,
+             {"contact", "lost_contact", "reached", "force_settled", "motion_done", "time"});
+    TransitionFromName(until, &p->transition);
   }
-  p.output = ReadFIstate(r, "output", NaturalOutput(p.primitive, p.transition, p.entry));
-  p.duration = r.Double("duration", 0.0, Range::Closed(0, 600));
-  p.absolute = r.Has("point");
-  p.point = p.absolute ? r.Vector3("point", Vec3::Zero(), Range::Closed(-0.5, 0.5))
-                       : r.Vector3("offset", Vec3::Zero(), Range::Closed(-0.2, 0.2));
-  p.force = r.Double("force", -1.0, Range::Closed(-1, 50));
-  p.manipulating = r.Bool("manipulating", false);
-  r.Finish();
-  return p;
+  // no `output`: the state the primitive naturally leaves the finger in
+  if (a.reading()) p->output = NaturalOutput(p->primitive, p->transition, p->entry);
+  a.Map("output", [&](Archive& m) { VisitFIstate(m, &p->output); });
+  a.Visit("duration", &p->duration, Range::Closed(0, 600));
+  // the goal: an absolute `point`, or an `offset` from the finger's comfortable contact
+  if (a.reading()) p->absolute = a.Has("point");
+  if (p->absolute) {
+    a.Visit("point", &p->point, Range::Closed(-0.5, 0.5));
+  } else {
+    a.Visit("offset", &p->point, Range::Closed(-0.2, 0.2));
+  }
+  a.Visit("force", &p->force, Range::Closed(-1, 50));
+  a.Visit("manipulating", &p->manipulating);
 }
 
-CTask ReadCTask(const Reader& r) {
-  CTask t;
-  t.name = r.String("name", "");
-  t.motion = ReadMotion(r, &t.interpolation);
-  const Reader fingers = r.Map("fingers");
-  CheckFingerKeys(fingers);
-  std::array<std::vector<Reader>, kNumFingers> where;
-  for (Finger f : kAllFingers) {
-    where[Index(f)] = fingers.MapList(std::string(1, Letter(f)));
-    for (const Reader& p : where[Index(f)]) t.fingers[Index(f)].push_back(ReadPTask(p));
-  }
-  fingers.Finish();
+void VisitCTask(Archive& a, CTask* t) {
+  a.Visit("name", &t->name);
+  VisitMotion(a, &t->motion, &t->interpolation);
+  a.Map(
+      "fingers",
+      [&](Archive& fingers) {
+        if (fingers.reading()) CheckFingerKeys(fingers.in());
+        for (Finger f : kAllFingers) fingers.List(LetterKey(f), &t->fingers[Index(f)], VisitPTask);
+      },
+      true);
+  if (!a.reading()) return;
   std::array<FIstate, kNumFingers> initial;
   initial.fill(FIstate{true, FingerRole::kGrip});
-  if (const auto issue = Validate(t, initial)) {
-    if (issue->finger < 0) r.FailAt(issue->key, issue->message);
-    where[issue->finger][issue->index].FailAt(issue->key, issue->message);
+  if (const auto issue = Validate(*t, initial)) {
+    if (issue->finger < 0) a.FailAt(issue->key, issue->message);
+    a.in().Map("fingers").MapList(LetterKey(kAllFingers[issue->finger]))[issue->index].FailAt(
+        issue->key, issue->message);
   }
-  return t;
 }
 
-TaskSpec ReadTask(const Reader& r) {
-  TaskSpec s;
-  if (!r.Has("type")) r.FailAt("type", "missing (one of hold, manipulate, regrasp, rotate, ctask)");
-  const std::string type =
-      r.Choice("type", "", {"hold", "manipulate", "regrasp", "rotate", "ctask"});
-  bool rotate = false;
+// the `type` key of a task: its kind, and for a regrasp whether the gait comes from a rotation
+std::string TaskType(const TaskSpec& s) {
+  switch (s.kind) {
+    case TaskSpec::Kind::kHold:
+      return "hold";
+    case TaskSpec::Kind::kManipulate:
+      return "manipulate";
+    case TaskSpec::Kind::kRegrasp:
+      return s.rotate ? "rotate" : "regrasp";
+    case TaskSpec::Kind::kCTask:
+      return "ctask";
+  }
+  return "hold";
+}
+
+void VisitTask(Archive& a, TaskSpec* s) {
+  if (!a.Has("type")) a.FailAt("type", "missing (one of hold, manipulate, regrasp, rotate, ctask)");
+  std::string type = TaskType(*s);
+  a.Choice("type", &type, {"hold", "manipulate", "regrasp", "rotate", "ctask"});
+  if (a.reading()) {
+    s->kind = type == "hold"         ? TaskSpec::Kind::kHold
+              : type == "manipulate" ? TaskSpec::Kind::kManipulate
+              : type == "ctask"      ? TaskSpec::Kind::kCTask
+                                     : TaskSpec::Kind::kRegrasp;
+    s->rotate = type == "rotate";
+    s->name = type;  // a task's default name is its type
+  }
+  if (type != "ctask") a.Visit("name", &s->name);
   if (type == "hold") {
-    HoldTask h;
-    s.name = r.String("name", "hold");
-    h.duration = r.Double("duration", h.duration, Range::Closed(0, 600));
-    s.task = h;
+    a.Visit("duration", &s->duration, Range::Closed(0, 600));
   } else if (type == "manipulate") {
-    ManipulateTask m;
-    s.name = r.String("name", "manipulate");
-    m.motion = ReadMotion(r, &m.interpolation);
-    if (m.motion.empty()) r.FailAt("motion", "missing (a list of waypoints is required)");
-    m.fingers = ReadFingerSet(r, "fingers");
-    m.settle = r.Double("settle", m.settle, Range::Closed(0, 60));
-    s.task = m;
+    VisitMotion(a, &s->motion, &s->interpolation);
+    if (s->motion.empty()) a.FailAt("motion", "missing (a list of waypoints is required)");
+    VisitFingerSet(a, "fingers", &s->fingers);
+    a.Visit("settle", &s->settle, Range::Closed(0, 60));
   } else if (type == "regrasp") {
-    RegraspTask g;
-    s.name = r.String("name", "regrasp");
-    g.regrasp.cycles = r.Int("cycles", g.regrasp.cycles, Range::Closed(1, 1000));
-    g.regrasp.rotate_in_s1 = r.Bool("rotate_in_s1", g.regrasp.rotate_in_s1);
-    g.step_rotation = r.Vector3("step_rotation", g.step_rotation, Range::Closed(-1, 1));
-    g.step_duration = r.Double("step_duration", g.step_duration, Range::OpenClosed(0, 60));
-    g.action_timeout = r.Double("action_timeout", g.action_timeout, Range::OpenClosed(0, 60));
-    s.task = g;
+    a.Visit("cycles", &s->regrasp.cycles, Range::Closed(1, 1000));
+    a.Visit("rotate_in_s1", &s->regrasp.rotate_in_s1);
+    a.Visit("step_rotation", &s->step_rotation, Range::Closed(-1, 1));
+    a.Visit("step_duration", &s->step_duration, Range::OpenClosed(0, 60));
+    a.Visit("action_timeout", &s->action_timeout, Range::OpenClosed(0, 60));
   } else if (type == "rotate") {
     // the finger gait derived from the commanded rotation (core/task/gait_plan.h)
-    RegraspTask g;
-    g.rotate = rotate = true;
-    s.name = r.String("name", "rotate");
-    if (!r.Has("axis")) r.FailAt("axis", "missing (the rotation axis, palm frame)");
-    g.command.axis = r.Vector3("axis", Vec3::UnitX(), Range::Closed(-1e3, 1e3));
-    if (!(g.command.axis.norm() > 1e-9)) r.FailAt("axis", "must not be zero");
-    g.command.angle = r.Double("angle", g.command.angle, Range::Closed(-1000, 1000));
-    if (g.command.angle == 0) r.FailAt("angle", "must not be zero");
-    g.command.rate = r.Double("rate", g.command.rate, Range::OpenClosed(0, 10));
-    g.action_timeout = r.Double("action_timeout", g.action_timeout, Range::OpenClosed(0, 60));
-    s.task = g;
+    if (!a.Has("axis")) a.FailAt("axis", "missing (the rotation axis, palm frame)");
+    a.Visit("axis", &s->command.axis, Range::Closed(-1e3, 1e3));
+    if (!(s->command.axis.norm() > 1e-9)) a.FailAt("axis", "must not be zero");
+    a.Visit("angle", &s->command.angle, Range::Closed(-1000, 1000));
+    if (s->command.angle == 0) a.FailAt("angle", "must not be zero");
+    a.Visit("rate", &s->command.rate, Range::OpenClosed(0, 10));
+    a.Visit("action_timeout", &s->action_timeout, Range::OpenClosed(0, 60));
   } else {
-    CTask c = ReadCTask(r);
-    s.name = c.name.empty() ? "ctask" : c.name;
-    s.task = std::move(c);
+    VisitCTask(a, &s->ctask);
+    if (a.reading()) s->name = s->ctask.name.empty() ? "ctask" : s->ctask.name;
   }
-  // default: the task's nominal time plus a margin (in the resolved file; a rotate task's
-  // is known once its gait is planned)
-  if (!rotate || r.Has("timeout"))
-    s.timeout = r.Double("timeout", DefaultTimeout(s), Range::OpenClosed(0, 1e5));
-  r.Finish();
-  return s;
+  // default: the task's nominal time plus a margin, written out; a rotate task's is known once
+  // its gait is planned (timeout < 0 until then, and not written)
+  if (a.reading() ? !s->rotate || a.Has("timeout") : s->timeout >= 0) {
+    if (a.reading()) s->timeout = DefaultTimeout(*s);
+    a.Visit("timeout", &s->timeout, Range::OpenClosed(0, 1e5));
+  }
 }
 
-std::unique_ptr<Controller> BuildManipulation(const Reader& r, const HandModel& model) {
-  ManipulationConfig c;
-  LocalControllerConfig& l = c.local;
-  l.force.grip_force = r.Double("grip_force", l.force.grip_force, Range::OpenClosed(0, 50));
-  l.force.min_force = r.Double("min_force", l.force.min_force, Range::Closed(0, 50));
-  l.force.regularization =
-      r.Double("force_regularization", l.force.regularization, Range::OpenClosed(0, 100));
-  l.force.mu_min = r.Double("mu_min", l.force.mu_min, Range::OpenClosed(0, 10));
-  l.force.friction_margin =
-      r.Double("friction_margin", l.force.friction_margin, Range::Closed(1, 100));
-  l.force.max_force = r.Double("max_force", l.force.max_force, Range::OpenClosed(0, 100));
-  l.normal_filter = r.Double("normal_filter", l.normal_filter, Range::OpenClosed(0, 1));
-  l.normal_directions = r.Choice("force_direction", "centroid", {"centroid", "normal"}) == "normal";
-  l.max_lost_time = r.Double("max_lost_time", l.max_lost_time, Range::Closed(0, 10));
-  c.explore_force = r.Double("explore_force", c.explore_force, Range::Closed(0, 10));
-  c.explore_ramp = r.Double("explore_ramp", c.explore_ramp, Range::Closed(0, 10));
-  c.pose_filter_time = r.Double("pose_filter_time", c.pose_filter_time, Range::Closed(0, 10));
-  // the object pose estimate: vision low-passed (pose_filter_time, both τ), fused with contacts
-  l.estimator.position_time = l.estimator.orientation_time = c.pose_filter_time;
-  const Reader est = r.MapOr("estimator");
-  l.estimator.tactile = est.Bool("tactile", l.estimator.tactile);
-  l.estimator.position_time =
-      est.Double("position_time", l.estimator.position_time, Range::Closed(0, 60));
-  l.estimator.orientation_time =
-      est.Double("orientation_time", l.estimator.orientation_time, Range::Closed(0, 60));
-  l.estimator.min_translation_contacts = est.Int(
-      "min_translation_contacts", l.estimator.min_translation_contacts, Range::Closed(1, 4));
-  c.auto_replan = r.Bool("auto_replan", c.auto_replan);
-  c.replan_delay = r.Double("replan_delay", c.replan_delay, Range::Closed(0, 10));
-  c.replan_retry = r.Double("replan_retry", c.replan_retry, Range::OpenClosed(0, 10));
-  c.replan_timeout = r.Double("replan_timeout", c.replan_timeout, Range::OpenClosed(0, 600));
-
-  const Reader pos = r.MapOr("position");
-  l.position.max_step_rotation =
-      pos.Double("max_step_rotation", l.position.max_step_rotation, Range::OpenClosed(0, 1));
-  l.position.max_step_translation = pos.Double(
-      "max_step_translation", l.position.max_step_translation, Range::OpenClosed(0, 0.1));
-  l.position.rotation_gain =
-      pos.Double("rotation_gain", l.position.rotation_gain, Range::Closed(0, 1));
-  l.position.translation_gain =
-      pos.Double("translation_gain", l.position.translation_gain, Range::Closed(0, 1));
-  l.resultant_p = pos.Double("resultant_p", l.resultant_p, Range::Closed(0, 1e5));
-  l.resultant_i = pos.Double("resultant_i", l.resultant_i, Range::Closed(0, 1e6));
-  l.max_resultant = pos.Double("max_resultant", l.max_resultant, Range::Closed(0, 20));
-  l.resultant_margin = pos.Double("resultant_margin", l.resultant_margin, Range::Closed(0, 100));
-  l.load_time = pos.Double("load_time", l.load_time, Range::Closed(0, 60));
-  pos.Finish();
-
-  const Reader comp = r.MapOr("composite");
-  CompositeConfig& k = l.composite;
-  k.force_p = comp.Double("force_p", k.force_p, Range::Closed(0, 1));
-  k.force_i = comp.Double("force_i", k.force_i, Range::Closed(0, 10));
-  k.max_force_offset =
-      comp.Double("max_force_offset", k.max_force_offset, Range::OpenClosed(0, 0.2));
-  k.max_lead = comp.Double("max_lead", k.max_lead, Range::OpenClosed(0, 0.2));
-  k.tangent_gain = comp.Double("tangent_gain", k.tangent_gain, Range::Closed(0, 1000));
-  k.max_speed = comp.Double("max_speed", k.max_speed, Range::OpenClosed(0, 5));
-  k.slide_speed = comp.Double("slide_speed", k.max_speed, Range::OpenClosed(0, 5));
-  k.tangential_feedback = comp.Bool("tangential_feedback", k.tangential_feedback);
-  comp.Finish();
-
-  const Reader ik = r.MapOr("ik");
-  l.ik.damping = ik.Double("damping", l.ik.damping, Range::Closed(0, 1));
-  l.ik.max_iterations = ik.Int("max_iterations", l.ik.max_iterations, Range::Closed(1, 100));
-  l.ik.tolerance = ik.Double("tolerance", l.ik.tolerance, Range::OpenClosed(0, 0.01));
-  l.ik.null_gain = ik.Double("null_gain", l.ik.null_gain, Range::Closed(0, 1));
-  l.ik.max_joint_step = ik.Double("max_joint_step", l.ik.max_joint_step, Range::OpenClosed(0, 3));
-  ik.Finish();
-
-  const Reader conv = r.MapOr("convergence");
-  ConvergenceConfig& v = c.convergence;
-  v.position_tolerance =
-      conv.Double("position_tolerance", v.position_tolerance, Range::OpenClosed(0, 0.1));
-  v.force_tolerance = conv.Double("force_tolerance", v.force_tolerance, Range::OpenClosed(0, 10));
-  v.force_tolerance_abs =
-      conv.Double("force_tolerance_abs", v.force_tolerance_abs, Range::Closed(0, 10));
-  v.explore_force_filter =
-      conv.Double("explore_force_filter", v.explore_force_filter, Range::Closed(0, 10));
-  v.dwell = conv.Double("dwell", v.dwell, Range::Closed(0, 10));
-  conv.Finish();
-
-  const Reader g = r.Map("grasp");
-  const Reader points = g.Map("points");
-  CheckFingerKeys(points);
-  for (Finger f : kAllFingers) {
-    const std::string key(1, Letter(f));
-    if (!points.Has(key)) points.FailAt(key, "missing: every finger needs a set contact point");
-    c.grasp.points[Index(f)] = points.Vector3(key, Vec3::Zero(), Range::Closed(-0.5, 0.5));
+// The YAML layout of the manipulation controller, the one place where keys meet fields: the
+// force planner's and a few local-controller keys sit at the top of the block, the resultant PI
+// under `position` (with the position planner), the pose estimator under `estimator`.
+void VisitManipulation(Archive& a, ManipulationConfig* c) {
+  LocalControllerConfig& l = c->local;
+  a.Visit("grip_force", &l.force.grip_force, Range::OpenClosed(0, 50));
+  a.Visit("min_force", &l.force.min_force, Range::Closed(0, 50));
+  a.Visit("force_regularization", &l.force.regularization, Range::OpenClosed(0, 100));
+  a.Visit("mu_min", &l.force.mu_min, Range::OpenClosed(0, 10));
+  a.Visit("friction_margin", &l.force.friction_margin, Range::Closed(1, 100));
+  a.Visit("max_force", &l.force.max_force, Range::OpenClosed(0, 100));
+  a.Visit("normal_filter", &l.normal_filter, Range::OpenClosed(0, 1));
+  a.Enum("force_direction", &l.normal_directions, {{"centroid", false}, {"normal", true}});
+  a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
+  a.Visit("explore_force", &c->explore_force, Range::Closed(0, 10));
+  a.Visit("explore_ramp", &c->explore_ramp, Range::Closed(0, 10));
+  // `pose_filter_time`: both estimator time constants at once (the vision low-pass); read, not
+  // written (the resolved file has the estimator's two)
+  if (a.reading()) {
+    const bool given = a.Has("pose_filter_time");
+    double t = l.estimator.position_time;
+    a.Visit("pose_filter_time", &t, Range::Closed(0, 10));
+    if (given) l.estimator.position_time = l.estimator.orientation_time = t;
   }
-  points.Finish();
-  c.grasp.standoff = g.Double("standoff", c.grasp.standoff, Range::Closed(0, 0.1));
-  c.grasp.overshoot = g.Double("overshoot", c.grasp.overshoot, Range::Closed(0, 0.1));
-  c.grasp.stable_time = g.Double("stable_time", c.grasp.stable_time, Range::Closed(0, 60));
-  c.grasp.release_wait = g.Double("release_wait", c.grasp.release_wait, Range::Closed(0, 60));
-  c.grasp.timeout = g.Double("timeout", c.grasp.timeout, Range::OpenClosed(0, 600));
-  c.grasp.release_timeout =
-      g.Double("release_timeout", std::max(c.grasp.release_timeout, c.grasp.release_wait),
-               Range::OpenClosed(0, 600));
-  c.grasp.hold_from_request = g.Bool("hold_from_request", c.grasp.hold_from_request);
-  if (c.grasp.release_timeout < c.grasp.release_wait)
-    g.FailAt("release_timeout", "must not be shorter than release_wait");
-  if (g.Has("posture")) {
-    CheckFingerKeys(g.MapOr("posture"));
-    c.grasp.has_posture = true;
-    c.grasp.posture = g.JointMap("posture", JointVector::Zero());
-    c.grasp.posture = c.grasp.posture.cwiseMax(model.Lower()).cwiseMin(model.Upper());
-  }
-  g.Finish();
+  a.Map("estimator", [&](Archive& e) {
+    e.Visit("tactile", &l.estimator.tactile);
+    e.Visit("position_time", &l.estimator.position_time, Range::Closed(0, 60));
+    e.Visit("orientation_time", &l.estimator.orientation_time, Range::Closed(0, 60));
+    e.Visit("min_translation_contacts", &l.estimator.min_translation_contacts,
+            Range::Closed(1, 4));
+  });
+  a.Visit("auto_replan", &c->auto_replan);
+  a.Visit("replan_delay", &c->replan_delay, Range::Closed(0, 10));
+  a.Visit("replan_retry", &c->replan_retry, Range::OpenClosed(0, 10));
+  a.Visit("replan_timeout", &c->replan_timeout, Range::OpenClosed(0, 600));
 
-  for (const Reader& t : r.MapList("tasks")) c.tasks.push_back(ReadTask(t));
-  r.Finish();
-  return std::make_unique<ManipulationController>(model, c);
+  a.Map("position", [&](Archive& p) {
+    p.Visit("max_step_rotation", &l.position.max_step_rotation, Range::OpenClosed(0, 1));
+    p.Visit("max_step_translation", &l.position.max_step_translation, Range::OpenClosed(0, 0.1));
+    p.Visit("rotation_gain", &l.position.rotation_gain, Range::Closed(0, 1));
+    p.Visit("translation_gain", &l.position.translation_gain, Range::Closed(0, 1));
+    p.Visit("resultant_p", &l.resultant_p, Range::Closed(0, 1e5));
+    p.Visit("resultant_i", &l.resultant_i, Range::Closed(0, 1e6));
+    p.Visit("max_resultant", &l.max_resultant, Range::Closed(0, 20));
+    p.Visit("resultant_margin", &l.resultant_margin, Range::Closed(0, 100));
+    p.Visit("load_time", &l.load_time, Range::Closed(0, 60));
+  });
+  a.Map("composite", [&](Archive& p) {
+    CompositeConfig& k = l.composite;
+    p.Visit("force_p", &k.force_p, Range::Closed(0, 1));
+    p.Visit("force_i", &k.force_i, Range::Closed(0, 10));
+    p.Visit("max_force_offset", &k.max_force_offset, Range::OpenClosed(0, 0.2));
+    p.Visit("max_lead", &k.max_lead, Range::OpenClosed(0, 0.2));
+    p.Visit("tangent_gain", &k.tangent_gain, Range::Closed(0, 1000));
+    p.Visit("max_speed", &k.max_speed, Range::OpenClosed(0, 5));
+    if (p.reading()) k.slide_speed = k.max_speed;  // no slide_speed: as fast as max_speed
+    p.Visit("slide_speed", &k.slide_speed, Range::OpenClosed(0, 5));
+    p.Visit("tangential_feedback", &k.tangential_feedback);
+  });
+  a.Map("ik", [&](Archive& p) {
+    p.Visit("damping", &l.ik.damping, Range::Closed(0, 1));
+    p.Visit("max_iterations", &l.ik.max_iterations, Range::Closed(1, 100));
+    p.Visit("tolerance", &l.ik.tolerance, Range::OpenClosed(0, 0.01));
+    p.Visit("null_gain", &l.ik.null_gain, Range::Closed(0, 1));
+    p.Visit("max_joint_step", &l.ik.max_joint_step, Range::OpenClosed(0, 3));
+  });
+  a.Map("convergence", [&](Archive& p) {
+    ConvergenceConfig& v = c->convergence;
+    p.Visit("position_tolerance", &v.position_tolerance, Range::OpenClosed(0, 0.1));
+    p.Visit("force_tolerance", &v.force_tolerance, Range::OpenClosed(0, 10));
+    p.Visit("force_tolerance_abs", &v.force_tolerance_abs, Range::Closed(0, 10));
+    p.Visit("explore_force_filter", &v.explore_force_filter, Range::Closed(0, 10));
+    p.Visit("dwell", &v.dwell, Range::Closed(0, 10));
+  });
+  a.Map(
+      "grasp",
+      [&](Archive& g) {
+        GraspConfig& k = c->grasp;
+        g.Map(
+            "points",
+            [&](Archive& points) {
+              if (points.reading()) CheckFingerKeys(points.in());
+              for (Finger f : kAllFingers) {
+                if (!points.Has(LetterKey(f)))
+                  points.FailAt(LetterKey(f), "missing: every finger needs a set contact point");
+                points.Visit(LetterKey(f), &k.points[Index(f)], Range::Closed(-0.5, 0.5));
+              }
+            },
+            true);
+        g.Visit("standoff", &k.standoff, Range::Closed(0, 0.1));
+        g.Visit("overshoot", &k.overshoot, Range::Closed(0, 0.1));
+        g.Visit("stable_time", &k.stable_time, Range::Closed(0, 60));
+        g.Visit("release_wait", &k.release_wait, Range::Closed(0, 60));
+        g.Visit("timeout", &k.timeout, Range::OpenClosed(0, 600));
+        // no release_timeout: at least release_wait
+        if (g.reading()) k.release_timeout = std::max(k.release_timeout, k.release_wait);
+        g.Visit("release_timeout", &k.release_timeout, Range::OpenClosed(0, 600));
+        g.Visit("hold_from_request", &k.hold_from_request);
+        if (k.release_timeout < k.release_wait)
+          g.FailAt("release_timeout", "must not be shorter than release_wait");
+        // the approach posture: optional (clamped to the joint limits by BuildController)
+        if (g.reading()) {
+          k.has_posture = g.Has("posture");
+          if (k.has_posture) CheckFingerKeys(g.in().MapOr("posture"));
+        }
+        if (k.has_posture) g.Visit("posture", &k.posture);
+      },
+      true);
+  a.List("tasks", &c->tasks, VisitTask);
 }
 
 }  // namespace
 
+void VisitController(Archive& a, ControllerSpec* spec) {
+  // the block a run cannot do without: an empty, truncated or include-only file has none. Such
+  // a scenario still loads (a physics test needs no controller); BuildController refuses it.
+  if (a.reading() && !a.Has("type")) {
+    try {
+      a.FailAt("type",
+               "missing: a scenario needs a controller block with a type (joint_grasp or "
+               "manipulation); a file meant to be included, like scenarios/common/hand.yaml, is "
+               "not a scenario by itself");
+    } catch (const ScenarioError& e) {
+      spec->missing = e;
+    }
+    return;
+  }
+  a.Choice("type", &spec->type, {"joint_grasp", "manipulation"});
+  if (spec->type == "manipulation") {
+    VisitManipulation(a, &spec->manipulation);
+  } else {
+    VisitJointGrasp(a, &spec->joint_grasp);
+  }
+}
+
+std::unique_ptr<Controller> BuildController(const ControllerSpec& spec, const HandModel& model) {
+  if (spec.type.empty()) {
+    if (spec.missing) throw *spec.missing;
+    throw std::logic_error("BuildController: a controller spec without a type");
+  }
+  if (spec.type == "joint_grasp") return std::make_unique<JointGrasp>(spec.joint_grasp, model);
+  ManipulationConfig c = spec.manipulation;
+  if (c.grasp.has_posture)
+    c.grasp.posture = c.grasp.posture.cwiseMax(model.Lower()).cwiseMin(model.Upper());
+  return std::make_unique<ManipulationController>(model, c);
+}
+
 std::unique_ptr<Controller> BuildController(const Reader& block, const HandModel& model) {
-  // the block a run cannot do without: an empty, truncated or include-only file has none
-  if (!block.Has("type"))
-    block.FailAt("type",
-                 "missing: a scenario needs a controller block with a type (joint_grasp or "
-                 "manipulation); a file meant to be included, like scenarios/common/hand.yaml, "
-                 "is not a scenario by itself");
-  const std::string type = block.Choice("type", "joint_grasp", {"joint_grasp", "manipulation"});
-  if (type == "manipulation") return BuildManipulation(block, model);
-  return BuildJointGrasp(block, model);
+  ControllerSpec spec;
+  Archive a(block);
+  VisitController(a, &spec);
+  if (!spec.type.empty()) a.Finish();
+  return BuildController(spec, model);
 }
 
 }  // namespace inhand::scenario

@@ -12,29 +12,6 @@ std::string FormatNumber(double v) {
   return os.str();
 }
 
-// "a.b[2].c" -> {"a", "b", "[2]", "c"}
-std::vector<std::string> Segments(const std::string& path) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : path) {
-    if (c == '.') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else if (c == '[') {
-      if (!cur.empty()) out.push_back(cur);
-      cur = "[";
-    } else if (c == ']') {
-      cur += ']';
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
 // a value as it appears in a message: at most one line of it
 std::string Shown(const YAML::Node& n) {
   std::string s = YAML::Dump(n);
@@ -97,11 +74,10 @@ std::string Sources::FileOf(const std::string& path) const {
 }
 
 Reader::Reader(YAML::Node node, std::string path, std::shared_ptr<const Sources> sources,
-               std::shared_ptr<YAML::Node> resolved)
+               std::nullptr_t)
     : node_(std::move(node)),
       path_(std::move(path)),
       sources_(std::move(sources)),
-      resolved_(std::move(resolved)),
       read_(std::make_shared<std::set<std::string>>()) {
   if (!node_.IsNull() && !node_.IsMap()) Fail("must be a mapping");
 }
@@ -146,35 +122,19 @@ std::optional<YAML::Node> Reader::Get(const std::string& key) const {
   return n[key];
 }
 
-template <typename T>
-void Reader::Record(const std::string& key, const T& value) const {
-  if (!resolved_) return;
-  YAML::Node cur = *resolved_;
-  for (const std::string& seg : Segments(Join(key))) {
-    YAML::Node next;
-    if (seg.front() == '[') {
-      next = cur[std::stoi(seg.substr(1, seg.size() - 2))];
-    } else {
-      next = cur[seg];
-    }
-    cur.reset(next);
-  }
-  cur = value;
-}
-
 Reader Reader::Map(const std::string& key) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   if (!got) FailAt(key, "missing (a mapping is required)");
   if (!n.IsMap()) FailAt(key, "must be a mapping");
-  return Reader(n, Join(key), sources_, resolved_);
+  return Reader(n, Join(key), sources_);
 }
 
 Reader Reader::MapOr(const std::string& key) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   if (got && !n.IsMap()) FailAt(key, "must be a mapping");
-  return Reader(got ? n : YAML::Node(YAML::NodeType::Map), Join(key), sources_, resolved_);
+  return Reader(got ? n : YAML::Node(YAML::NodeType::Map), Join(key), sources_);
 }
 
 std::vector<Reader> Reader::MapList(const std::string& key) const {
@@ -187,7 +147,7 @@ std::vector<Reader> Reader::MapList(const std::string& key) const {
     const std::string p = Join(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap())
       throw ScenarioError(sources_->FileOf(p), n[i].Mark().line + 1, p, "must be a mapping");
-    out.emplace_back(n[i], p, sources_, resolved_);
+    out.emplace_back(n[i], p, sources_);
   }
   return out;
 }
@@ -210,7 +170,6 @@ double Reader::Double(const std::string& key, double fallback, Range r) const {
   double v = fallback;
   if (got && !ParseScalar(n, &v)) FailAt(key, "must be a number, got '" + Shown(n) + "'");
   if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + FormatNumber(v));
-  Record(key, v);
   return v;
 }
 
@@ -225,7 +184,6 @@ int Reader::Int(const std::string& key, int fallback, Range r) const {
   int v = fallback;
   if (got && !ParseScalar(n, &v)) FailAt(key, "must be an integer, got '" + Shown(n) + "'");
   if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + std::to_string(v));
-  Record(key, v);
   return v;
 }
 
@@ -234,7 +192,6 @@ bool Reader::Bool(const std::string& key, bool fallback) const {
   const YAML::Node n = got ? *got : YAML::Node();
   bool v = fallback;
   if (got && !ParseScalar(n, &v)) FailAt(key, "must be true or false, got '" + Shown(n) + "'");
-  Record(key, v);
   return v;
 }
 
@@ -246,7 +203,6 @@ std::string Reader::String(const std::string& key, const std::string& fallback) 
     if (!n.IsScalar()) FailAt(key, "must be a string");
     v = n.as<std::string>();
   }
-  Record(key, v);
   return v;
 }
 
@@ -282,7 +238,6 @@ std::vector<double> Reader::Doubles(const std::string& key, const std::vector<do
       v.push_back(x);
     }
   }
-  Record(key, v);
   return v;
 }
 
@@ -305,7 +260,6 @@ std::vector<std::string> Reader::Strings(const std::string& key,
       v.push_back(n[i].as<std::string>());
     }
   }
-  Record(key, v);
   return v;
 }
 

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <limits>
 #include <map>
 #include <memory>
@@ -48,8 +49,7 @@ struct Range {
   std::string Describe() const;
 };
 
-// where each key path came from (the main file, an included file, or a --set override) and
-// the effective value of everything read, defaults included (the resolved scenario)
+// where each key path came from (the main file, an included file, or a --set override)
 struct Sources {
   std::string main_file;
   std::map<std::string, std::string> by_path;  // key path -> file, longest prefix wins
@@ -58,8 +58,10 @@ struct Sources {
 
 class Reader {
  public:
+  // (the last argument is always null: reads have no side effects; the resolved scenario is
+  // written from the structs, core/scenario/archive.h)
   Reader(YAML::Node node, std::string path, std::shared_ptr<const Sources> sources,
-         std::shared_ptr<YAML::Node> resolved);
+         std::nullptr_t = nullptr);
 
   bool Has(const std::string& key) const;
   // child mapping (must be a mapping); Finish() on it is the caller's job
@@ -104,13 +106,10 @@ class Reader {
  private:
   std::optional<YAML::Node> Get(const std::string& key) const;  // marks the key read
   std::string Join(const std::string& key) const;
-  template <typename T>
-  void Record(const std::string& key, const T& value) const;  // into the resolved tree
 
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const Sources> sources_;
-  std::shared_ptr<YAML::Node> resolved_;
   std::shared_ptr<std::set<std::string>> read_;
 };
 

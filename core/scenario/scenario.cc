@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/model/hand_model.h"
+#include "core/scenario/archive.h"
 #include "core/scenario/document.h"
 
 namespace inhand::scenario {
@@ -309,120 +310,179 @@ void CheckHandUrdf(const Reader& r, const std::string& key, const std::string& p
   console_bridge::setLogLevel(level);
 }
 
-void ReadPhysics(const Reader& r, PhysicsSpec* p) {
-  p->timestep = r.Double("timestep", p->timestep, Range::Closed(1e-5, 0.01));
-  p->integrator = r.Choice("integrator", p->integrator, {"euler", "implicit", "rk4"});
-  p->cone = r.Choice("cone", p->cone, {"pyramidal", "elliptic"});
-  p->impratio = r.Double("impratio", p->impratio, Range::Closed(1, 100));
-  p->iterations = r.Int("iterations", p->iterations, Range::Closed(1, 10000));
-  p->noslip_iterations = r.Int("noslip_iterations", p->noslip_iterations, Range::Closed(0, 1000));
-  p->gravity = r.Vector3("gravity", p->gravity, Range::Closed(-100, 100));
-  r.Finish();
+void VisitPhysics(Archive& a, PhysicsSpec* p) {
+  a.Visit("timestep", &p->timestep, Range::Closed(1e-5, 0.01));
+  a.Choice("integrator", &p->integrator, {"euler", "implicit", "rk4"});
+  a.Choice("cone", &p->cone, {"pyramidal", "elliptic"});
+  a.Visit("impratio", &p->impratio, Range::Closed(1, 100));
+  a.Visit("iterations", &p->iterations, Range::Closed(1, 10000));
+  a.Visit("noslip_iterations", &p->noslip_iterations, Range::Closed(0, 1000));
+  a.Visit("gravity", &p->gravity, Range::Closed(-100, 100));
 }
 
-void ReadHand(const Reader& r, HandSpec* h) {
-  h->urdf = ResolveModelFile(r, "urdf", r.String("urdf", "hand/inhand_hand.urdf"));
-  CheckHandUrdf(r, "urdf", h->urdf);
-  h->q_initial = r.JointMap("initial_q", JointVector::Zero());
-  h->kp = r.Double("kp", h->kp, Range::OpenClosed(0, 1000));
-  h->damping = r.Double("damping", h->damping, Range::Closed(0, 100));
-  h->armature = r.Double("armature", h->armature, Range::Closed(0, 1));
-  h->friction = r.Double("friction", h->friction, Range::OpenClosed(0, 10));
-  h->pad_condim = r.Int("pad_condim", h->pad_condim, Range::Closed(3, 6));
-  if (h->pad_condim == 5) r.FailAt("pad_condim", "must be 3, 4 or 6");
-  h->pad_timeconst = r.Double("pad_timeconst", h->pad_timeconst, Range::Closed(0.001, 1.0));
-  h->tactile_threshold = r.Double("tactile_threshold", h->tactile_threshold, Range::Closed(0, 10));
-  r.Finish();
+void VisitHand(Archive& a, HandSpec* h) {
+  // written relative to the models folder when it is in there (a run folder moves with it)
+  const std::string models = fs::path(INHAND_MODELS_DIR).lexically_normal().string() + "/";
+  std::string urdf = h->urdf.rfind(models, 0) == 0 ? h->urdf.substr(models.size()) : h->urdf;
+  a.Visit("urdf", &urdf);
+  if (a.reading()) {
+    h->urdf = ResolveModelFile(a.in(), "urdf", urdf);
+    CheckHandUrdf(a.in(), "urdf", h->urdf);
+  }
+  a.Visit("initial_q", &h->q_initial);
+  a.Visit("kp", &h->kp, Range::OpenClosed(0, 1000));
+  a.Visit("damping", &h->damping, Range::Closed(0, 100));
+  a.Visit("armature", &h->armature, Range::Closed(0, 1));
+  a.Visit("friction", &h->friction, Range::OpenClosed(0, 10));
+  a.Visit("pad_condim", &h->pad_condim, Range::Closed(3, 6));
+  if (h->pad_condim == 5) a.FailAt("pad_condim", "must be 3, 4 or 6");
+  a.Visit("pad_timeconst", &h->pad_timeconst, Range::Closed(0.001, 1.0));
+  a.Visit("tactile_threshold", &h->tactile_threshold, Range::Closed(0, 10));
 }
 
-void ReadObject(const Reader& r, ObjectSpec* o) {
-  o->shape = r.Choice("shape", o->shape, {"sphere", "cylinder", "ellipsoid", "capsule", "box"});
+void VisitObject(Archive& a, ObjectSpec* o) {
+  a.Choice("shape", &o->shape, {"sphere", "cylinder", "ellipsoid", "capsule", "box"});
   const Range len = Range::OpenClosed(0, 0.5);
   if (o->shape == "sphere") {
-    o->size = Vec3(r.Double("radius", 0.025, len), 0, 0);
+    a.Visit("radius", &o->radius, len);
   } else if (o->shape == "cylinder" || o->shape == "capsule") {
-    o->size = Vec3(r.Double("radius", 0.025, len), r.Double("height", 0.09, len) / 2, 0);
+    a.Visit("radius", &o->radius, len);
+    a.Visit("height", &o->height, len);
   } else if (o->shape == "ellipsoid") {
-    o->size = r.Vector3("semi_axes", Vec3(0.03, 0.025, 0.022), len);
+    a.Visit("semi_axes", &o->semi_axes, len);
   } else {
-    o->size = r.Vector3("size", Vec3(0.04, 0.04, 0.04), len) / 2;
+    a.Visit("size", &o->box_size, len);
   }
-  o->mass = r.Double("mass", o->mass, Range::OpenClosed(0, 10));
-  o->friction = r.Vector3("friction", o->friction, Range::Closed(0, 10));
-  if (o->friction.x() <= 0) r.FailAt("friction", "sliding friction must be > 0");
-  o->position = r.Vector3("position", o->position, Range::Closed(-1, 1));
-  o->rpy = r.Vector3("rpy", o->rpy, Range::Closed(-7, 7));
-  const Reader h = r.MapOr("human");
-  o->human.holds = h.Bool("holds", o->human.holds);
-  o->human.release_time = h.Double("release_time", o->human.release_time, Range::Closed(-1, 1e6));
-  o->human.release_on_request = h.Bool("release_on_request", o->human.release_on_request);
-  o->human.release_delay = h.Double("release_delay", o->human.release_delay, Range::Closed(0, 60));
-  h.Finish();
-  for (const Reader& d : r.MapList("disturbances")) {
-    DisturbanceSpec s;
-    s.time = d.RequiredDouble("time", Range::Closed(0, 3600));
-    s.duration = d.Double("duration", s.duration, Range::OpenClosed(0, 10));
-    s.force = d.Vector3("force", s.force, Range::Closed(-1000, 1000));
-    s.torque = d.Vector3("torque", s.torque, Range::Closed(-100, 100));
-    d.Finish();
-    o->disturbances.push_back(s);
-  }
-  r.Finish();
+  a.Visit("mass", &o->mass, Range::OpenClosed(0, 10));
+  a.Visit("friction", &o->friction, Range::Closed(0, 10));
+  if (o->friction.x() <= 0) a.FailAt("friction", "sliding friction must be > 0");
+  a.Visit("position", &o->position, Range::Closed(-1, 1));
+  a.Visit("rpy", &o->rpy, Range::Closed(-7, 7));
+  a.Map("human", [&](Archive& h) {
+    h.Visit("holds", &o->human.holds);
+    h.Visit("release_time", &o->human.release_time, Range::Closed(-1, 1e6));
+    h.Visit("release_on_request", &o->human.release_on_request);
+    h.Visit("release_delay", &o->human.release_delay, Range::Closed(0, 60));
+  });
+  a.List("disturbances", &o->disturbances, [](Archive& d, DisturbanceSpec* s) {
+    d.Require("time", "a number");
+    d.Visit("time", &s->time, Range::Closed(0, 3600));
+    d.Visit("duration", &s->duration, Range::OpenClosed(0, 10));
+    d.Visit("force", &s->force, Range::Closed(-1000, 1000));
+    d.Visit("torque", &s->torque, Range::Closed(-100, 100));
+  });
 }
 
-void ReadNoise(const Reader& r, NoiseSpec* n) {
-  const Reader v = r.MapOr("vision");
-  n->vision_position_sigma =
-      v.Double("position_sigma", n->vision_position_sigma, Range::Closed(0, 0.1));
-  n->vision_orientation_sigma =
-      v.Double("orientation_sigma", n->vision_orientation_sigma, Range::Closed(0, 1));
-  n->vision_rate = v.Double("rate", n->vision_rate, Range::OpenClosed(0, 10000));
-  v.Finish();
-  const Reader t = r.MapOr("tactile");
-  n->tactile_point_sigma = t.Double("point_sigma", n->tactile_point_sigma, Range::Closed(0, 0.05));
-  n->tactile_force_sigma = t.Double("force_sigma", n->tactile_force_sigma, Range::Closed(0, 10));
-  t.Finish();
-  const Reader j = r.MapOr("joints");
-  n->joint_sigma = j.Double("sigma", n->joint_sigma, Range::Closed(0, 0.5));
-  j.Finish();
-  r.Finish();
+void VisitNoise(Archive& a, NoiseSpec* n) {
+  a.Map("vision", [&](Archive& v) {
+    v.Visit("position_sigma", &n->vision_position_sigma, Range::Closed(0, 0.1));
+    v.Visit("orientation_sigma", &n->vision_orientation_sigma, Range::Closed(0, 1));
+    v.Visit("rate", &n->vision_rate, Range::OpenClosed(0, 10000));
+  });
+  a.Map("tactile", [&](Archive& t) {
+    t.Visit("point_sigma", &n->tactile_point_sigma, Range::Closed(0, 0.05));
+    t.Visit("force_sigma", &n->tactile_force_sigma, Range::Closed(0, 10));
+  });
+  a.Map("joints", [&](Archive& j) { j.Visit("sigma", &n->joint_sigma, Range::Closed(0, 0.5)); });
 }
 
-void ReadOutputs(const Reader& r, const std::vector<CameraSpec>& cams, double duration,
-                 OutputSpec* o) {
-  o->video = r.Bool("video", o->video);
-  o->width = r.Int("width", o->width, Range::Closed(16, 4096));
-  o->height = r.Int("height", o->height, Range::Closed(16, 4096));
+void VisitCamera(Archive& a, CameraSpec* c) {
+  a.Require("name", "a string");
+  a.Visit("name", &c->name);
+  if (a.reading()) CheckName(a.in(), "name", c->name);
+  a.Visit("position", &c->position, Range::Closed(-10, 10));
+  a.Visit("lookat", &c->lookat, Range::Closed(-10, 10));
+  a.Visit("fovy", &c->fovy, Range::OpenClosed(0, 170));
+}
+
+void VisitOutputs(Archive& a, const std::vector<CameraSpec>& cams, double duration, OutputSpec* o) {
+  a.Visit("video", &o->video);
+  a.Visit("width", &o->width, Range::Closed(16, 4096));
+  a.Visit("height", &o->height, Range::Closed(16, 4096));
   if (o->width % 2 || o->height % 2)
-    r.FailAt(o->width % 2 ? "width" : "height", "must be even (H.264 yuv420p)");
-  o->fps = r.Double("fps", o->fps, Range::OpenClosed(0, 240));
+    a.FailAt(o->width % 2 ? "width" : "height", "must be even (H.264 yuv420p)");
+  a.Visit("fps", &o->fps, Range::OpenClosed(0, 240));
   if (o->video && o->fps * duration > kMaxVideoFrames)
-    r.FailAt("fps", FormatG(o->fps) + " fps for " + FormatG(duration) + " s is " +
+    a.FailAt("fps", FormatG(o->fps) + " fps for " + FormatG(duration) + " s is " +
                         FormatG(o->fps * duration) + " video frames, more than the limit of " +
                         FormatG(kMaxVideoFrames));
-  o->camera = r.String("camera", o->camera);
+  a.Visit("camera", &o->camera);
   bool known = false;
   for (const auto& c : cams) known |= c.name == o->camera;
-  if (!known) r.FailAt("camera", "no camera named '" + o->camera + "' in cameras");
-  o->frames_png = r.Bool("frames_png", o->frames_png);
-  o->figures = r.Bool("figures", o->figures);
-  o->overlays = r.Bool("overlays", o->overlays);
-  o->force_scale = r.Double("force_scale", o->force_scale, Range::OpenClosed(0, 1));
-  o->min_arrow_length = r.Double("min_arrow_length", o->min_arrow_length, Range::Closed(0, 0.2));
-  o->storyboard = r.Bool("storyboard", o->storyboard);
-  o->trace_decimation = r.Int("trace_decimation", o->trace_decimation, Range::Closed(1, 100000));
-  r.Finish();
+  if (!known) a.FailAt("camera", "no camera named '" + o->camera + "' in cameras");
+  a.Visit("frames_png", &o->frames_png);
+  a.Visit("figures", &o->figures);
+  a.Visit("overlays", &o->overlays);
+  a.Visit("force_scale", &o->force_scale, Range::OpenClosed(0, 1));
+  a.Visit("min_arrow_length", &o->min_arrow_length, Range::Closed(0, 0.2));
+  a.Visit("storyboard", &o->storyboard);
+  a.Visit("trace_decimation", &o->trace_decimation, Range::Closed(1, 100000));
+}
+
+// the whole scenario; reading starts from the defaults (and the name from the file's)
+void VisitScenario(Archive& a, Scenario* s) {
+  a.Visit("name", &s->name);
+  if (a.reading()) CheckName(a.in(), "name", s->name);
+  a.Visit("description", &s->description);
+  int seed = static_cast<int>(s->seed);
+  a.Visit("seed", &seed, Range::Closed(0, 2147483647));
+  s->seed = static_cast<uint64_t>(seed);
+  a.Visit("duration", &s->duration, Range::OpenClosed(0, 3600));
+  a.Visit("control_rate", &s->control_rate, Range::OpenClosed(0, 10000));
+  a.Map("physics", [&](Archive& p) { VisitPhysics(p, &s->physics); });
+  if (a.reading()) {
+    CheckControlRate(a.in(), s->control_rate, s->physics.timestep);
+    const double steps = s->duration / s->physics.timestep;
+    if (steps > kMaxPhysicsSteps)
+      a.FailAt("duration", FormatG(s->duration) + " s at physics.timestep " +
+                               FormatG(s->physics.timestep) + " s is " + FormatG(steps) +
+                               " physics steps, more than the limit of " +
+                               FormatG(kMaxPhysicsSteps));
+  }
+  a.Map("hand", [&](Archive& h) { VisitHand(h, &s->hand); });
+  a.Map("object", [&](Archive& o) { VisitObject(o, &s->object); });
+  a.Map("noise", [&](Archive& n) { VisitNoise(n, &s->noise); });
+  a.List("cameras", &s->cameras, VisitCamera);
+  if (s->cameras.empty()) s->cameras = Scenario().cameras;  // `cameras: []`: the defaults
+  if (a.reading()) {
+    const auto list = a.in().MapList("cameras");
+    for (size_t i = 0; i < s->cameras.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (s->cameras[j].name == s->cameras[i].name)
+          list[i].FailAt("name", "duplicate camera name '" + s->cameras[i].name + "'");
+  }
+  a.Map("outputs", [&](Archive& o) { VisitOutputs(o, s->cameras, s->duration, &s->outputs); });
+  // a block without a type is not checked further: the scenario cannot run (BuildController
+  // says why), but it loads
+  if (a.reading()) {
+    Archive c(a.in().MapOr("controller"));
+    VisitController(c, &s->controller);
+    if (!s->controller.type.empty()) c.Finish();
+  } else if (!s->controller.type.empty()) {
+    a.Map("controller", [&](Archive& c) { VisitController(c, &s->controller); });
+  }
 }
 
 }  // namespace
+
+Vec3 ObjectSpec::size() const {
+  if (shape == "sphere") return Vec3(radius, 0, 0);
+  if (shape == "cylinder" || shape == "capsule") return Vec3(radius, height / 2, 0);
+  if (shape == "ellipsoid") return semi_axes;
+  return box_size / 2;
+}
 
 int Scenario::steps_per_control() const {
   return std::max(1, static_cast<int>(std::lround(1.0 / (control_rate * physics.timestep))));
 }
 
 std::string Scenario::ResolvedYaml() const {
+  YAML::Node root(YAML::NodeType::Map);
+  Archive a(root);
+  Scenario copy = *this;
+  VisitScenario(a, &copy);
   YAML::Emitter out;
-  out << *resolved;
+  out << root;
   return std::string("# resolved scenario (defaults and overrides applied) of ") + file + "\n" +
          out.c_str() + "\n";
 }
@@ -444,43 +504,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
 
   Scenario s;
   s.file = path;
-  s.resolved = std::make_shared<YAML::Node>(YAML::NodeType::Map);
-  const Reader r(root, "", sources, s.resolved);
-  s.name = r.String("name", SafeName(fs::path(path).stem().string()));
-  CheckName(r, "name", s.name);
-  s.description = r.String("description", "");
-  s.seed = static_cast<uint64_t>(r.Int("seed", 1, Range::Closed(0, 2147483647)));
-  s.duration = r.Double("duration", s.duration, Range::OpenClosed(0, 3600));
-  s.control_rate = r.Double("control_rate", s.control_rate, Range::OpenClosed(0, 10000));
-  ReadPhysics(r.MapOr("physics"), &s.physics);
-  CheckControlRate(r, s.control_rate, s.physics.timestep);
-  const double steps = s.duration / s.physics.timestep;
-  if (steps > kMaxPhysicsSteps)
-    r.FailAt("duration", FormatG(s.duration) + " s at physics.timestep " +
-                             FormatG(s.physics.timestep) + " s is " + FormatG(steps) +
-                             " physics steps, more than the limit of " + FormatG(kMaxPhysicsSteps));
-  ReadHand(r.MapOr("hand"), &s.hand);
-  ReadObject(r.MapOr("object"), &s.object);
-  ReadNoise(r.MapOr("noise"), &s.noise);
-  for (const Reader& c : r.MapList("cameras")) {
-    CameraSpec cam;
-    cam.name = c.RequiredString("name");
-    CheckName(c, "name", cam.name);
-    cam.position = c.Vector3("position", cam.position, Range::Closed(-10, 10));
-    cam.lookat = c.Vector3("lookat", cam.lookat, Range::Closed(-10, 10));
-    cam.fovy = c.Double("fovy", cam.fovy, Range::OpenClosed(0, 170));
-    c.Finish();
-    for (const auto& other : s.cameras)
-      if (other.name == cam.name) c.FailAt("name", "duplicate camera name '" + cam.name + "'");
-    s.cameras.push_back(cam);
-  }
-  if (s.cameras.empty()) {
-    s.cameras.push_back(CameraSpec{"front", {0.32, 0.22, 0.16}, {0.07, 0.0, 0.03}, 45.0});
-    s.cameras.push_back(CameraSpec{"side", {0.10, -0.35, 0.10}, {0.07, 0.0, 0.03}, 45.0});
-  }
-  ReadOutputs(r.MapOr("outputs"), s.cameras, s.duration, &s.outputs);
-  s.controller = r.MapOr("controller");
-  r.Finish();
+  s.name = SafeName(fs::path(path).stem().string());
+  Archive a(Reader(root, "", sources, nullptr));
+  VisitScenario(a, &s);
+  a.Finish();
   return s;
 }
 

@@ -1,8 +1,9 @@
 // A scenario file, resolved and validated: a plain struct the simulation and the app read.
 // Loading merges `include:` files (the including file wins), applies `--set key=value`
 // overrides, fills defaults, and checks every key, type, range and file, failing with
-// "file:line: key.path: what is wrong". The effective values (defaults included) can be written
-// back out as the resolved scenario.
+// "file:line: key.path: what is wrong". Each struct's fields are read, checked and written back
+// (the resolved scenario) by one visitor (core/scenario/archive.h) in scenario.cc; a field's
+// initialiser here is its only default.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/common/types.h"
+#include "core/scenario/controller_yaml.h"
 #include "core/scenario/reader.h"
 
 namespace inhand::scenario {
@@ -26,7 +28,7 @@ struct PhysicsSpec {
 };
 
 struct HandSpec {
-  std::string urdf;  // absolute, checked to exist
+  std::string urdf = "hand/inhand_hand.urdf";  // once loaded: absolute, checked to exist
   JointVector q_initial = JointVector::Zero();
   double kp = 2.0;           // position servo gain [N m / rad]
   double damping = 0.05;     // joint damping [N m s / rad]
@@ -57,15 +59,21 @@ struct DisturbanceSpec {
 
 struct ObjectSpec {
   std::string shape = "sphere";  // sphere, cylinder, ellipsoid, capsule, box
-  // MuJoCo size triple: sphere (r), cylinder/capsule (r, half length), ellipsoid (semi-axes),
-  // box (half extents)
-  Vec3 size{0.025, 0, 0};
-  double mass = 0.05;                 // [kg]
-  Vec3 friction{1.0, 0.005, 0.0001};  // sliding, torsional, rolling
-  Vec3 position{0.085, 0.0, 0.055};   // initial, palm frame [m]
-  Vec3 rpy = Vec3::Zero();            // initial orientation, roll-pitch-yaw [rad]
+  // the dimensions of the shape (each shape reads only its own)
+  double radius = 0.025;               // sphere, cylinder, capsule [m]
+  double height = 0.09;                // cylinder, capsule: full length [m]
+  Vec3 semi_axes{0.03, 0.025, 0.022};  // ellipsoid [m]
+  Vec3 box_size{0.04, 0.04, 0.04};     // box: full edge lengths [m] (key `size`)
+  double mass = 0.05;                  // [kg]
+  Vec3 friction{1.0, 0.005, 0.0001};   // sliding, torsional, rolling
+  Vec3 position{0.085, 0.0, 0.055};    // initial, palm frame [m]
+  Vec3 rpy = Vec3::Zero();             // initial orientation, roll-pitch-yaw [rad]
   HumanSpec human;
   std::vector<DisturbanceSpec> disturbances;
+
+  // MuJoCo's size triple: sphere (r), cylinder/capsule (r, half length), ellipsoid
+  // (semi-axes), box (half extents)
+  Vec3 size() const;
 };
 
 struct NoiseSpec {
@@ -79,7 +87,7 @@ struct NoiseSpec {
 
 struct CameraSpec {
   std::string name;
-  Vec3 position{0.35, 0.25, 0.2};
+  Vec3 position{0.32, 0.22, 0.16};
   Vec3 lookat{0.07, 0.0, 0.03};
   double fovy = 45.0;  // [deg]
 };
@@ -109,14 +117,13 @@ struct Scenario {
   HandSpec hand;
   ObjectSpec object;
   NoiseSpec noise;
-  std::vector<CameraSpec> cameras;
+  // a scenario's `cameras:` replaces these
+  std::vector<CameraSpec> cameras = {CameraSpec{"front"}, CameraSpec{"side", {0.10, -0.35, 0.10}}};
   OutputSpec outputs;
-  // the controller block, read by BuildController (core/scenario/controller_yaml.h)
-  std::optional<Reader> controller;
-  std::shared_ptr<YAML::Node> resolved;  // effective values of everything read so far
+  ControllerSpec controller;  // built by BuildController (core/scenario/controller_yaml.h)
 
   int steps_per_control() const;
-  // the resolved scenario as YAML text
+  // the resolved scenario as YAML text: every field, written by the visitors
   std::string ResolvedYaml() const;
 };
 

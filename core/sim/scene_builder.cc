@@ -157,11 +157,11 @@ void EmitObject(Xml& x, const scenario::ObjectSpec& o) {
   auto& l = x.Line() << "<geom name=\"" << SceneNames::kObjectGeom << "\" class=\"object\" type=\""
                      << Esc(o.shape) << "\" material=\"object\" size=\"";
   if (o.shape == "sphere") {
-    l << o.size.x();
+    l << o.size().x();
   } else if (o.shape == "cylinder" || o.shape == "capsule") {
-    l << o.size.x() << " " << o.size.y();
+    l << o.size().x() << " " << o.size().y();
   } else {
-    l << V(o.size);
+    l << V(o.size());
   }
   l << "\" mass=\"" << o.mass << "\" friction=\"" << V(o.friction) << "\"/>\n";
   x.Line() << "<site name=\"object_frame\" size=\"0.003\" rgba=\"0 0 0 0\"/>\n";

@@ -81,7 +81,6 @@ struct ManipulationConfig {
   LocalControllerConfig local;
   ConvergenceConfig convergence;
   GraspConfig grasp;
-  double pose_filter_time = 0.03;  // vision low-pass time constant [s]
   double explore_force = 0.1;      // exploration finger's contact force [N]
   double explore_ramp = 0.0;       // grip -> exploration force ramp (FingerHybridControl) [s]
   bool auto_replan = true;

@@ -70,7 +70,7 @@ int ScenarioOne(const uint8_t* data, size_t size) {
   scenario::Scenario s;
   try {
     s = scenario::LoadScenario(scratch.input.string());
-    scenario::BuildController(*s.controller, Hand(s.hand.urdf));
+    scenario::BuildController(s.controller, Hand(s.hand.urdf));
   } catch (const scenario::ScenarioError& e) {
     const std::string what = e.what();
     if (what.empty() || e.message().empty()) Broken("an error without a message", what);
@@ -81,7 +81,7 @@ int ScenarioOne(const uint8_t* data, size_t size) {
   Write(scratch.resolved, resolved.data(), resolved.size());
   try {
     const scenario::Scenario back = scenario::LoadScenario(scratch.resolved.string());
-    scenario::BuildController(*back.controller, Hand(back.hand.urdf));
+    scenario::BuildController(back.controller, Hand(back.hand.urdf));
     if (Body(back.ResolvedYaml()) != Body(resolved))
       Broken("the resolved scenario does not load back to itself", resolved);
   } catch (const scenario::ScenarioError& e) {
