@@ -21,35 +21,19 @@ const Reader& Archive::in() const {
 }
 
 void Archive::Visit(const std::string& key, double* v, Range r) {
-  if (reading()) {
-    *v = in_->Double(key, *v, r);
-  } else {
-    Put(key, *v);
-  }
+  Scalar(key, v, [&](const Reader& in) { return in.Double(key, *v, r); });
 }
 
 void Archive::Visit(const std::string& key, int* v, Range r) {
-  if (reading()) {
-    *v = in_->Int(key, *v, r);
-  } else {
-    Put(key, *v);
-  }
+  Scalar(key, v, [&](const Reader& in) { return in.Int(key, *v, r); });
 }
 
 void Archive::Visit(const std::string& key, bool* v) {
-  if (reading()) {
-    *v = in_->Bool(key, *v);
-  } else {
-    Put(key, *v);
-  }
+  Scalar(key, v, [&](const Reader& in) { return in.Bool(key, *v); });
 }
 
 void Archive::Visit(const std::string& key, std::string* v) {
-  if (reading()) {
-    *v = in_->String(key, *v);
-  } else {
-    Put(key, *v);
-  }
+  Scalar(key, v, [&](const Reader& in) { return in.String(key, *v); });
 }
 
 void Archive::Visit(const std::string& key, Vec3* v, Range r) {
@@ -85,11 +69,7 @@ void Archive::Visit(const std::string& key, JointVector* v) {
 
 void Archive::Choice(const std::string& key, std::string* v,
                      const std::vector<std::string>& allowed) {
-  if (reading()) {
-    *v = in_->Choice(key, *v, allowed);
-  } else {
-    Put(key, *v);
-  }
+  Scalar(key, v, [&](const Reader& in) { return in.Choice(key, *v, allowed); });
 }
 
 void Archive::Require(const std::string& key, const std::string& what) const {

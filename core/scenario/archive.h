@@ -64,9 +64,14 @@ class Archive {
   void Finish() const;
 
  private:
-  template <typename T>
-  void Put(const std::string& key, const T& value) {
-    out_[key] = value;
+  // a scalar: `read` gets it from the reader, or it is written as it is
+  template <typename T, typename Read>
+  void Scalar(const std::string& key, T* v, Read&& read) {
+    if (reading()) {
+      *v = read(*in_);
+    } else {
+      out_[key] = *v;
+    }
   }
 
   std::optional<Reader> in_;
