@@ -155,6 +155,7 @@ void VisitTask(Archive& a, TaskSpec* s) {
     a.Visit("step_rotation", &s->step_rotation, Range::Closed(-1, 1));
     a.Visit("step_duration", &s->step_duration, Range::OpenClosed(0, 60));
     a.Visit("action_timeout", &s->action_timeout, Range::OpenClosed(0, 60));
+    a.Visit("final_hold", &s->final_hold, Range::Closed(0, 60));
   } else if (type == "rotate") {
     // the finger gait derived from the commanded rotation (core/task/gait_plan.h)
     if (!a.Has("axis")) a.FailAt("axis", "missing (the rotation axis, palm frame)");
@@ -164,6 +165,7 @@ void VisitTask(Archive& a, TaskSpec* s) {
     if (s->command.angle == 0) a.FailAt("angle", "must not be zero");
     a.Visit("rate", &s->command.rate, Range::OpenClosed(0, 10));
     a.Visit("action_timeout", &s->action_timeout, Range::OpenClosed(0, 60));
+    a.Visit("final_hold", &s->final_hold, Range::Closed(0, 60));
   } else {
     VisitCTask(a, &s->ctask);
     if (a.reading()) s->name = s->ctask.name.empty() ? "ctask" : s->ctask.name;
@@ -206,6 +208,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     e.Visit("orientation_time", &l.estimator.orientation_time, Range::Closed(0, 60));
     e.Visit("min_translation_contacts", &l.estimator.min_translation_contacts,
             Range::Closed(1, 4));
+    e.Visit("min_rotation_contacts", &l.estimator.min_rotation_contacts, Range::Closed(2, 4));
   });
   a.Visit("auto_replan", &c->auto_replan);
   a.Visit("replan_delay", &c->replan_delay, Range::Closed(0, 10));

@@ -318,6 +318,8 @@ void VisitPhysics(Archive& a, PhysicsSpec* p) {
   a.Visit("iterations", &p->iterations, Range::Closed(1, 10000));
   a.Visit("noslip_iterations", &p->noslip_iterations, Range::Closed(0, 1000));
   a.Visit("gravity", &p->gravity, Range::Closed(-100, 100));
+  a.Visit("njmax", &p->njmax, Range::Closed(10, 100000));
+  a.Visit("nconmax", &p->nconmax, Range::Closed(10, 100000));
 }
 
 void VisitHand(Archive& a, HandSpec* h) {
@@ -334,9 +336,14 @@ void VisitHand(Archive& a, HandSpec* h) {
   a.Visit("damping", &h->damping, Range::Closed(0, 100));
   a.Visit("armature", &h->armature, Range::Closed(0, 1));
   a.Visit("friction", &h->friction, Range::OpenClosed(0, 10));
+  a.Visit("link_friction", &h->link_friction, Range::OpenClosed(0, 10));
+  a.Visit("link_timeconst", &h->link_timeconst, Range::Closed(0.001, 1.0));
   a.Visit("pad_condim", &h->pad_condim, Range::Closed(3, 6));
   if (h->pad_condim == 5) a.FailAt("pad_condim", "must be 3, 4 or 6");
   a.Visit("pad_timeconst", &h->pad_timeconst, Range::Closed(0.001, 1.0));
+  a.Visit("pad_solimp", &h->pad_solimp, Range::Closed(0, 1));
+  if (!(h->pad_solimp.x() < 1 && h->pad_solimp.y() < 1 && h->pad_solimp.z() > 0))
+    a.FailAt("pad_solimp", "dmin and dmax must be < 1 and the width > 0");
   a.Visit("tactile_threshold", &h->tactile_threshold, Range::Closed(0, 10));
 }
 
@@ -356,6 +363,7 @@ void VisitObject(Archive& a, ObjectSpec* o) {
   a.Visit("mass", &o->mass, Range::OpenClosed(0, 10));
   a.Visit("friction", &o->friction, Range::Closed(0, 10));
   if (o->friction.x() <= 0) a.FailAt("friction", "sliding friction must be > 0");
+  a.Visit("timeconst", &o->timeconst, Range::Closed(0.001, 1.0));
   a.Visit("position", &o->position, Range::Closed(-1, 1));
   a.Visit("rpy", &o->rpy, Range::Closed(-7, 7));
   a.Map("human", [&](Archive& h) {
@@ -363,6 +371,7 @@ void VisitObject(Archive& a, ObjectSpec* o) {
     h.Visit("release_time", &o->human.release_time, Range::Closed(-1, 1e6));
     h.Visit("release_on_request", &o->human.release_on_request);
     h.Visit("release_delay", &o->human.release_delay, Range::Closed(0, 60));
+    h.Visit("weld_timeconst", &o->human.weld_timeconst, Range::Closed(0.001, 1.0));
   });
   a.List("disturbances", &o->disturbances, [](Archive& d, DisturbanceSpec* s) {
     d.Require("time", "a number");

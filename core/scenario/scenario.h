@@ -25,20 +25,26 @@ struct PhysicsSpec {
   int iterations = 50;
   int noslip_iterations = 0;
   Vec3 gravity{0, 0, -9.81};
+  int njmax = 600;    // constraint rows MuJoCo allocates (more: the simulation stops)
+  int nconmax = 120;  // contacts MuJoCo allocates
 };
 
 struct HandSpec {
   std::string urdf = "hand/inhand_hand.urdf";  // once loaded: absolute, checked to exist
   JointVector q_initial = JointVector::Zero();
-  double kp = 2.0;           // position servo gain [N m / rad]
-  double damping = 0.05;     // joint damping [N m s / rad]
-  double armature = 0.0005;  // [kg m^2]
-  double friction = 1.0;     // fingertip sliding friction coefficient
+  double kp = 2.0;             // position servo gain [N m / rad]
+  double damping = 0.05;       // joint damping [N m s / rad]
+  double armature = 0.0005;    // [kg m^2]
+  double friction = 1.0;       // fingertip pad sliding friction coefficient
+  double link_friction = 1.0;  // sliding friction of the finger links and the palm
   // contact model at the fingertip pads: 3 point contact with friction, 4 adds torsional
   // friction (a soft pad), 6 adds rolling friction
   int pad_condim = 4;
   // stiffness of the fingertip pads: MuJoCo contact time constant [s] (>= 2 physics steps)
   double pad_timeconst = 0.004;
+  // MuJoCo solimp of the pads (dmin, dmax, width [m]): how the pad's impedance grows with depth
+  Vec3 pad_solimp{0.9, 0.95, 0.001};
+  double link_timeconst = 0.004;    // contact time constant of the links and the palm [s]
   double tactile_threshold = 0.02;  // smallest force a pad reports as contact [N]
 };
 
@@ -48,6 +54,7 @@ struct HumanSpec {
   double release_time = -1.0;      // release at this time [s] (< 0: not by time)
   bool release_on_request = true;  // release when the controller reports a stable grasp
   double release_delay = 0.2;      // wait after the request before letting go [s]
+  double weld_timeconst = 0.02;    // stiffness of the human's hold: weld time constant [s]
 };
 
 struct DisturbanceSpec {
@@ -66,6 +73,7 @@ struct ObjectSpec {
   Vec3 box_size{0.04, 0.04, 0.04};     // box: full edge lengths [m] (key `size`)
   double mass = 0.05;                  // [kg]
   Vec3 friction{1.0, 0.005, 0.0001};   // sliding, torsional, rolling
+  double timeconst = 0.004;            // contact time constant of the object's surface [s]
   Vec3 position{0.085, 0.0, 0.055};    // initial, palm frame [m]
   Vec3 rpy = Vec3::Zero();             // initial orientation, roll-pitch-yaw [rad]
   HumanSpec human;

@@ -200,19 +200,23 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
            << "\" cone=\"" << p.cone << "\" impratio=\"" << p.impratio << "\" iterations=\""
            << p.iterations << "\" noslip_iterations=\"" << p.noslip_iterations << "\" gravity=\""
            << V(p.gravity) << "\"/>\n";
-  x.Line() << "<size njmax=\"600\" nconmax=\"120\"/>\n";
+  x.Line() << "<size njmax=\"" << p.njmax << "\" nconmax=\"" << p.nconmax << "\"/>\n";
   x.Line() << "<visual><global offwidth=\"" << std::max(s.outputs.width, 640) << "\" offheight=\""
            << std::max(s.outputs.height, 480)
            << "\"/><quality shadowsize=\"2048\"/><map znear=\"0.01\"/></visual>\n";
   x.Line() << "<default>\n";
   ++x.depth;
   x.Line() << "<default class=\"hand\"><geom contype=\"1\" conaffinity=\"0\" condim=\"3\" "
-              "rgba=\"0.55 0.57 0.6 1\" solref=\"0.004 1\"/></default>\n";
+              "rgba=\"0.55 0.57 0.6 1\" solref=\""
+           << s.hand.link_timeconst << " 1\" friction=\"" << s.hand.link_friction
+           << " 0.005 0.0001\"/></default>\n";
   x.Line() << "<default class=\"pad\"><geom contype=\"1\" conaffinity=\"0\" condim=\"4\" "
               "rgba=\"0.25 0.27 0.3 1\" solref=\""
-           << s.hand.pad_timeconst << " 1\" solimp=\"0.9 0.95 0.001\"/></default>\n";
+           << s.hand.pad_timeconst << " 1\" solimp=\"" << V(s.hand.pad_solimp)
+           << "\"/></default>\n";
   x.Line() << "<default class=\"object\"><geom contype=\"2\" conaffinity=\"1\" condim=\"3\" "
-              "rgba=\"1 1 1 1\" solref=\"0.004 1\"/></default>\n";
+              "rgba=\"1 1 1 1\" solref=\""
+           << s.object.timeconst << " 1\"/></default>\n";
   --x.depth;
   x.Line() << "</default>\n";
   x.Line() << "<asset>\n";
@@ -245,7 +249,8 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   --x.depth;
   x.Line() << "</worldbody>\n";
   x.Line() << "<equality><weld name=\"" << SceneNames::kHumanWeld << "\" body1=\""
-           << SceneNames::kObjectBody << "\" solref=\"0.02 1\"/></equality>\n";
+           << SceneNames::kObjectBody << "\" solref=\"" << s.object.human.weld_timeconst
+           << " 1\"/></equality>\n";
   x.Line() << "<actuator>\n";
   for (Finger f : kAllFingers) {
     for (int j = 0; j < kJointsPerFinger; ++j) {

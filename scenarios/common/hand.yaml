@@ -1,5 +1,8 @@
 # The hand, the physics and the sensors shared by the paper scenarios. Scenarios include this
 # file and override what they change.
+# A fragment, not a scenario: it has no controller block, so `inhand run` and `inhand validate`
+# refuse it alone ("controller.type: missing ... is not a scenario by itself"); every key here
+# is checked when a scenario that includes it loads (tests/workbench/scenario_test.cc).
 duration: 5.0
 control_rate: 500          # Hz; the local controller's cycle
 physics:
@@ -23,16 +26,21 @@ physics:
   impratio: 30
   noslip_iterations: 5
   iterations: 50
+  njmax: 600               # constraint rows MuJoCo allocates
+  nconmax: 120             # contacts MuJoCo allocates
 hand:
   urdf: hand/inhand_hand.urdf
   kp: 2.0                  # joint position servo gain, N m / rad
   damping: 0.05
-  friction: 1.0
+  friction: 1.0            # fingertip pads, sliding
+  link_friction: 1.0       # finger links and palm, sliding
+  link_timeconst: 0.004    # contact time constant of the links and the palm [s]
   # fingertip pads a little softer than the links (solref time constant [s]): at the 0.1 N of
   # an exploring finger a stiffer pad barely penetrates and the contact is lost whenever the
   # object moves a tenth of a millimetre (Fig. 9 explore RMS with impratio 10: 0.029 N at
   # 0.004, 0.025 at 0.006; softer still costs orientation tracking in the robustness sweep)
   pad_timeconst: 0.006
+  pad_solimp: [0.9, 0.95, 0.001]  # MuJoCo solimp of the pads: dmin, dmax, width [m]
   tactile_threshold: 0.02  # N
   # fingers open around the place the human holds the object
   initial_q:
@@ -40,6 +48,9 @@ hand:
     F: [0.062, 0.623, 0.119, 0.187]
     M: [0.0, 0.616, 0.0, 0.0]
     R: [-0.062, 0.623, 0.119, 0.187]
+object:
+  timeconst: 0.004         # contact time constant of the object's surface [s]
+  human: {weld_timeconst: 0.02}  # the human's hold on the object: weld time constant [s]
 noise:
   vision: {position_sigma: 0.0, orientation_sigma: 0.0, rate: 30}
   tactile: {point_sigma: 0.0, force_sigma: 0.0}

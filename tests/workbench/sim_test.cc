@@ -1,7 +1,9 @@
 // The simulated world: every object shape is a free body under gravity once the human lets go,
 // and the sensors the controller sees have the scenario's noise and rates.
 #include <cmath>
+#include <string>
 
+#include "core/sim/scene_builder.h"
 #include "core/sim/world.h"
 #include "core/trace/trace_table.h"
 #include "tests/workbench/test_util.h"
@@ -84,6 +86,32 @@ TEST(Sensing, NoiseFreeTactileMatchesGroundTruthAndReportsNoDirection) {
     }
   }
   EXPECT_GT(touching, 1000u);
+}
+
+// the contact constants of the scene come from the scenario (scenarios/common/hand.yaml): the
+// links' and the pads' friction, the contact softness, the human's weld, MuJoCo's buffers
+TEST(Scene, ContactConstantsComeFromTheScenario) {
+  const auto s = testing::LoadWith(
+      testing::Source("scenarios/paper/hold_sphere.yaml"),
+      {"hand.link_friction=0.4", "hand.friction=0.7", "hand.link_timeconst=0.005",
+       "object.timeconst=0.003", "object.human.weld_timeconst=0.03", "physics.njmax=700"});
+  const sim::World world(s);
+  const mjModel* m = world.model();
+  int links = 0, pads = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const std::string name = m->names + m->name_geomadr[g];
+    if (m->geom_bodyid[g] == 0 || name == sim::SceneNames::kObjectGeom) continue;  // floor, object
+    const bool pad = name.size() > 4 && name.compare(name.size() - 4, 4, "_pad") == 0;
+    EXPECT_DOUBLE_EQ(m->geom_friction[3 * g], pad ? 0.7 : 0.4) << name;
+    if (!pad) EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * g], 0.005) << name;
+    ++(pad ? pads : links);
+  }
+  EXPECT_EQ(pads, kNumFingers);
+  EXPECT_GT(links, kNumFingers);
+  const int object = mj_name2id(m, mjOBJ_GEOM, sim::SceneNames::kObjectGeom);
+  EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * object], 0.003);
+  EXPECT_DOUBLE_EQ(m->eq_solref[0], 0.03);
+  EXPECT_EQ(m->njmax, 700);
 }
 
 }  // namespace

@@ -70,17 +70,56 @@ inline app::RunResult RunPaper(const std::string& name, const std::string& dir,
   return RunQuiet(LoadWith(Source("scenarios/paper/" + name + ".yaml"), sets), dir);
 }
 
-// Snapshot tolerances. The same binary on the same machine reproduces a trace exactly; these
-// absorb floating-point differences between compilers and CPUs (positions 0.5 mm, forces
-// 0.05 N, joints and orientations 5 mrad) while still catching any change in behaviour.
-inline constexpr const char* kSnapshotTolerances =
-    "obj/*=5e-4,finger/*=0.05,joint/*=5e-3,obj/true/quat/*=5e-3,obj/est/quat/*=5e-3,"
-    "obj/target/quat/*=5e-3,obj/true/rel_rot/*=5e-3,obj/true/cum_rot/*=5e-3,"
-    "task/des_rot/*=5e-3,obj/true/vel/*=5e-3,obj/true/angvel/*=0.05,"
-    "finger/T/point/*=5e-4,finger/F/point/*=5e-4,finger/M/point/*=5e-4,finger/R/point/*=5e-4";
+// Snapshot tolerances, by unit. The same binary on the same machine reproduces a trace exactly;
+// these absorb floating-point differences between compilers and CPUs while still catching any
+// change in behaviour. Every pattern names columns of one unit only (a prefix such as
+// "finger/*" spans newtons, metres and codes: it once held contact points to 5 cm); columns
+// listed nowhere (commanded values, task codes) must match to 1e-9.
+struct UnitTolerance {
+  const char* unit;
+  double abs;
+  std::vector<std::string> columns;  // names, or prefixes ending in '*'
+};
+
+// each finger's column `suffix` ("force*" -> "finger/T/force*", ...)
+inline std::vector<std::string> PerFinger(const std::string& suffix) {
+  std::vector<std::string> out;
+  for (const char* f : {"T", "F", "M", "R"})
+    out.push_back(std::string("finger/") + f + "/" + suffix);
+  return out;
+}
+
+inline const std::vector<UnitTolerance>& SnapshotUnits() {
+  static const std::vector<UnitTolerance> units = [] {
+    std::vector<UnitTolerance> u = {
+        {"m", 5e-4, {"obj/true/pos/*", "obj/est/pos/*", "obj/target/pos/*"}},
+        {"N", 0.05, PerFinger("force*")},  // force, force_des, force_true
+        {"rad", 5e-3, {"joint/*", "obj/true/rel_rot/*", "obj/true/cum_rot/*", "task/des_rot/*"}},
+        {"1 (unit quaternion)", 5e-3, {"obj/true/quat/*", "obj/est/quat/*", "obj/target/quat/*"}},
+        {"m/s", 5e-3, {"obj/true/vel/*"}},
+        {"rad/s", 0.05, {"obj/true/angvel/*"}},
+        {"code", 0.0, {"task/state", "task/phase"}},
+    };
+    for (const std::string& c : PerFinger("point*"))
+      u[0].columns.push_back(c);  // point, point_true
+    for (const char* code : {"contact", "role", "primitive"})
+      for (const std::string& c : PerFinger(code)) u.back().columns.push_back(c);
+    return u;
+  }();
+  return units;
+}
+
+// SnapshotUnits as "column=abs,..." (ParseTolerances)
+inline std::string SnapshotTolerances() {
+  std::string out;
+  for (const auto& u : SnapshotUnits())
+    for (const auto& c : u.columns)
+      out += (out.empty() ? "" : ",") + c + "=" + std::to_string(u.abs);
+  return out;
+}
 
 // Runs scenarios/paper/<name>.yaml with the trace decimated 25x and compares it with
-// tests/workbench/golden/<name>.csv within kSnapshotTolerances plus `extra` (later entries
+// tests/workbench/golden/<name>.csv within SnapshotTolerances() plus `extra` (later entries
 // win). INHAND_UPDATE_GOLDEN=1 rewrites the golden instead: a deliberate act, to be reviewed
 // and explained in the commit.
 inline void ExpectTraceMatchesGolden(const std::string& name, const std::string& extra = "") {
@@ -93,7 +132,7 @@ inline void ExpectTraceMatchesGolden(const std::string& name, const std::string&
                                std::filesystem::copy_options::overwrite_existing);
     GTEST_SKIP() << "golden trace rewritten: " << golden;
   }
-  const auto tol = ParseTolerances(std::string(kSnapshotTolerances) + "," + extra);
+  const auto tol = ParseTolerances(SnapshotTolerances() + "," + extra);
   const auto d =
       DiffTraces(TraceTable::ReadCsv(dir + "/trace.csv"), TraceTable::ReadCsv(golden), tol, 1e-9);
   EXPECT_TRUE(d.equal) << d.summary << "\n  " << (d.notes.empty() ? "" : d.notes.front());

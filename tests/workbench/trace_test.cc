@@ -1,6 +1,7 @@
 // Trace writing (streamed, finalised by rename), reading back, and the snapshot diff.
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/trace/trace_diff.h"
@@ -153,6 +154,29 @@ TEST(TraceDiff, SaysHowManyColumnsWereHeldToTheDefaultTolerance) {
   EXPECT_EQ(r.columns_at_default, 1u);  // finger/T/force (time is not counted)
   EXPECT_THAT(r.notes.back(), HasSubstr("1 columns no --tol entry names were held to the default "
                                         "tolerance 1e-09"));
+}
+
+// the snapshot tolerances go by unit: no column of a golden is named by two units' patterns
+// (a pattern meant for newtons must not also hold contact points in metres)
+TEST(SnapshotTolerances, EachGoldenColumnHasAtMostOneUnit) {
+  const auto matches = [](const std::string& pattern, const std::string& name) {
+    return pattern.back() == '*'
+               ? name.compare(0, pattern.size() - 1, pattern, 0, pattern.size() - 1) == 0
+               : pattern == name;
+  };
+  const TraceTable golden =
+      TraceTable::ReadCsv(std::string(INHAND_GOLDEN_DIR) + "/fig10_finger_gait.csv");
+  size_t named = 0;
+  for (const std::string& column : golden.names()) {
+    std::vector<std::string> units;
+    for (const auto& u : testing::SnapshotUnits())
+      for (const auto& p : u.columns)
+        if (matches(p, column)) units.push_back(u.unit);
+    units.erase(std::unique(units.begin(), units.end()), units.end());
+    EXPECT_LE(units.size(), 1u) << column << " is held by the tolerances of several units";
+    named += !units.empty();
+  }
+  EXPECT_GT(named, 100u);  // forces, points, joints, poses: most columns have a unit
 }
 
 }  // namespace
