@@ -10,11 +10,15 @@ namespace inhand::sim {
 namespace {
 
 thread_local std::string g_last_warning;
+thread_local int g_warnings = 0;
 constexpr double kMaxObjectDistance = 100.0;  // [m]
 constexpr double kMaxObjectSpeed = 100.0;     // [m/s]
 
 void OnMujocoError(const char* msg) { throw SimError(std::string("MuJoCo error: ") + msg); }
-void OnMujocoWarning(const char* msg) { g_last_warning = msg; }
+void OnMujocoWarning(const char* msg) {
+  g_last_warning = msg;
+  ++g_warnings;
+}
 
 int Id(const mjModel* m, mjtObj type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
@@ -38,6 +42,9 @@ void InstallMujocoHandlers() {
     mju_user_warning = OnMujocoWarning;
   });
 }
+
+int MujocoWarningCount() { return g_warnings; }
+const std::string& LastMujocoWarning() { return g_last_warning; }
 
 ModelPtr CompileXml(const std::string& xml, const std::string& name) {
   InstallMujocoHandlers();

@@ -25,6 +25,9 @@ class SimError : public std::runtime_error {
 // installs handlers so MuJoCo never prompts or writes MUJOCO_LOG.TXT: errors throw SimError,
 // warnings are counted per mjData (checked after each step). Idempotent.
 void InstallMujocoHandlers();
+// the MuJoCo warnings of this thread so far, and the latest one's text (the tests' guard)
+int MujocoWarningCount();
+const std::string& LastMujocoWarning();
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }

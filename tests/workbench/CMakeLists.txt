@@ -1,7 +1,7 @@
 # workbench tests: the simulation, scenarios, the run loop, the CLI
 add_executable(workbench_tests
   agreement_test.cc scenario_test.cc sim_test.cc trace_test.cc run_test.cc gait_test.cc
-  fig8_test.cc)
+  fig8_test.cc mujoco_guard.cc)
 target_link_libraries(workbench_tests PRIVATE inhand_workbench GTest::gtest_main)
 target_compile_definitions(workbench_tests PRIVATE
   INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}"
@@ -11,7 +11,7 @@ gtest_discover_tests(workbench_tests PROPERTIES LABELS workbench
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # the long matrices (label `long`, left out of the default preset: ctest --preset long)
-add_executable(workbench_long_tests gait_matrix_test.cc)
+add_executable(workbench_long_tests gait_matrix_test.cc mujoco_guard.cc)
 target_link_libraries(workbench_long_tests PRIVATE inhand_workbench GTest::gtest_main)
 target_compile_definitions(workbench_long_tests PRIVATE
   INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}"

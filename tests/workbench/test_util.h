@@ -18,6 +18,10 @@
 
 namespace inhand::testing {
 
+// the current test raises MuJoCo warnings on purpose (tests/workbench/mujoco_guard.cc fails any
+// other test that does)
+void AllowMujocoWarnings();
+
 inline std::string Source(const std::string& rel) {
   return std::string(INHAND_SOURCE_DIR) + "/" + rel;
 }
