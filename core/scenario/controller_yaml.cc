@@ -116,17 +116,17 @@ void VisitCTask(Archive& a, CTask* t) {
 
 // the `type` key of a task: its kind, and for a regrasp whether the gait comes from a rotation
 std::string TaskType(const TaskSpec& s) {
-  switch (s.kind) {
-    case TaskSpec::Kind::kHold:
-      return "hold";
-    case TaskSpec::Kind::kManipulate:
-      return "manipulate";
-    case TaskSpec::Kind::kRegrasp:
-      return s.rotate ? "rotate" : "regrasp";
-    case TaskSpec::Kind::kCTask:
-      return "ctask";
-  }
-  return "hold";
+  return std::visit(
+      Overloaded{[](const HoldTask&) { return std::string("hold"); },
+                 [](const ManipulateTask&) { return std::string("manipulate"); },
+                 [](const RegraspTask& g) { return std::string(g.rotate ? "rotate" : "regrasp"); },
+                 [](const CTask&) { return std::string("ctask"); }},
+      s.task);
+}
+
+bool IsRotate(const TaskSpec& s) {
+  const auto* g = std::get_if<RegraspTask>(&s.task);
+  return g && g->rotate;
 }
 
 void VisitTask(Archive& a, TaskSpec* s) {
@@ -134,45 +134,52 @@ void VisitTask(Archive& a, TaskSpec* s) {
   std::string type = TaskType(*s);
   a.Choice("type", &type, {"hold", "manipulate", "regrasp", "rotate", "ctask"});
   if (a.reading()) {
-    s->kind = type == "hold"         ? TaskSpec::Kind::kHold
-              : type == "manipulate" ? TaskSpec::Kind::kManipulate
-              : type == "ctask"      ? TaskSpec::Kind::kCTask
-                                     : TaskSpec::Kind::kRegrasp;
-    s->rotate = type == "rotate";
+    if (type == "hold") {
+      s->task = HoldTask{};
+    } else if (type == "manipulate") {
+      s->task = ManipulateTask{};
+    } else if (type == "ctask") {
+      s->task = CTask{};
+    } else {
+      RegraspTask g;
+      g.rotate = type == "rotate";
+      s->task = g;
+    }
     s->name = type;  // a task's default name is its type
   }
   if (type != "ctask") a.Visit("name", &s->name);
-  if (type == "hold") {
-    a.Visit("duration", &s->duration, Range::Closed(0, 600));
-  } else if (type == "manipulate") {
-    VisitMotion(a, &s->motion, &s->interpolation);
-    if (s->motion.empty()) a.FailAt("motion", "missing (a list of waypoints is required)");
-    VisitFingerSet(a, "fingers", &s->fingers);
-    a.Visit("settle", &s->settle, Range::Closed(0, 60));
-  } else if (type == "regrasp") {
-    a.Visit("cycles", &s->regrasp.cycles, Range::Closed(1, 1000));
-    a.Visit("rotate_in_s1", &s->regrasp.rotate_in_s1);
-    a.Visit("step_rotation", &s->step_rotation, Range::Closed(-1, 1));
-    a.Visit("step_duration", &s->step_duration, Range::OpenClosed(0, 60));
-    a.Visit("action_timeout", &s->action_timeout, Range::OpenClosed(0, 60));
-    a.Visit("final_hold", &s->final_hold, Range::Closed(0, 60));
-  } else if (type == "rotate") {
+  if (auto* h = std::get_if<HoldTask>(&s->task)) {
+    a.Visit("duration", &h->duration, Range::Closed(0, 600));
+  } else if (auto* m = std::get_if<ManipulateTask>(&s->task)) {
+    VisitMotion(a, &m->motion, &m->interpolation);
+    if (m->motion.empty()) a.FailAt("motion", "missing (a list of waypoints is required)");
+    VisitFingerSet(a, "fingers", &m->fingers);
+    a.Visit("settle", &m->settle, Range::Closed(0, 60));
+  } else if (auto* g = std::get_if<RegraspTask>(&s->task); g && !g->rotate) {
+    a.Visit("cycles", &g->regrasp.cycles, Range::Closed(1, 1000));
+    a.Visit("rotate_in_s1", &g->regrasp.rotate_in_s1);
+    a.Visit("step_rotation", &g->step_rotation, Range::Closed(-1, 1));
+    a.Visit("step_duration", &g->step_duration, Range::OpenClosed(0, 60));
+    a.Visit("action_timeout", &g->action_timeout, Range::OpenClosed(0, 60));
+    a.Visit("final_hold", &g->final_hold, Range::Closed(0, 60));
+  } else if (g) {
     // the finger gait derived from the commanded rotation (core/task/gait_plan.h)
     if (!a.Has("axis")) a.FailAt("axis", "missing (the rotation axis, palm frame)");
-    a.Visit("axis", &s->command.axis, Range::Closed(-1e3, 1e3));
-    if (!(s->command.axis.norm() > 1e-9)) a.FailAt("axis", "must not be zero");
-    a.Visit("angle", &s->command.angle, Range::Closed(-1000, 1000));
-    if (s->command.angle == 0) a.FailAt("angle", "must not be zero");
-    a.Visit("rate", &s->command.rate, Range::OpenClosed(0, 10));
-    a.Visit("action_timeout", &s->action_timeout, Range::OpenClosed(0, 60));
-    a.Visit("final_hold", &s->final_hold, Range::Closed(0, 60));
+    a.Visit("axis", &g->command.axis, Range::Closed(-1e3, 1e3));
+    if (!(g->command.axis.norm() > 1e-9)) a.FailAt("axis", "must not be zero");
+    a.Visit("angle", &g->command.angle, Range::Closed(-1000, 1000));
+    if (g->command.angle == 0) a.FailAt("angle", "must not be zero");
+    a.Visit("rate", &g->command.rate, Range::OpenClosed(0, 10));
+    a.Visit("action_timeout", &g->action_timeout, Range::OpenClosed(0, 60));
+    a.Visit("final_hold", &g->final_hold, Range::Closed(0, 60));
   } else {
-    VisitCTask(a, &s->ctask);
-    if (a.reading()) s->name = s->ctask.name.empty() ? "ctask" : s->ctask.name;
+    CTask& c = std::get<CTask>(s->task);
+    VisitCTask(a, &c);
+    if (a.reading()) s->name = c.name.empty() ? "ctask" : c.name;
   }
   // default: the task's nominal time plus a margin, written out; a rotate task's is known once
   // its gait is planned (timeout < 0 until then, and not written)
-  if (a.reading() ? !s->rotate || a.Has("timeout") : s->timeout >= 0) {
+  if (a.reading() ? !IsRotate(*s) || a.Has("timeout") : s->timeout >= 0) {
     if (a.reading()) s->timeout = DefaultTimeout(*s);
     a.Visit("timeout", &s->timeout, Range::OpenClosed(0, 1e5));
   }
