@@ -7,6 +7,8 @@
 # afresh into a temporary folder (never resumed from an older build's cases), less its title.
 #
 #   tests/sweep/readme_tables.sh [path/to/inhand] [-j N]      (from the repository root)
+#   READ_FROM=DIR tests/sweep/readme_tables.sh   splices DIR/NAME/summary.md of sweeps already run
+#                                                (NAME/ missing there: that sweep is run here)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${1:-$root/build/default/app/inhand}"
@@ -20,10 +22,15 @@ names=$(sed -n 's/^<!-- sweep-table: \([A-Za-z0-9_]*\) -->$/\1/p' "$readme")
 for n in $names; do
   f="$root/scenarios/sweeps/$n.yaml"
   [ -f "$f" ] || { echo "README names sweep '$n', but $f does not exist" >&2; exit 2; }
-  echo "sweep $n ..." >&2
-  "$bin" sweep "$f" -q --out "$tmp/$n" "${jobs[@]}" >/dev/null || true  # a dropped case exits 1
-  [ -f "$tmp/$n/summary.md" ] || { echo "sweep $n wrote no summary.md" >&2; exit 1; }
-  tail -n +2 "$tmp/$n/summary.md" | sed 's/^## /#### /' >"$tmp/$n.table"
+  out="$tmp/$n"
+  if [ -n "${READ_FROM:-}" ] && [ -f "$READ_FROM/$n/summary.md" ]; then
+    out="$READ_FROM/$n"
+  else
+    echo "sweep $n ..." >&2
+    "$bin" sweep "$f" -q --out "$out" "${jobs[@]}" >/dev/null || true  # a dropped case exits 1
+  fi
+  [ -f "$out/summary.md" ] || { echo "sweep $n wrote no summary.md" >&2; exit 1; }
+  tail -n +2 "$out/summary.md" | sed 's/^## /#### /' >"$tmp/$n.table"
 done
 awk -v dir="$tmp" '
   /^<!-- sweep-table: [A-Za-z0-9_]+ -->$/ {
@@ -35,4 +42,4 @@ awk -v dir="$tmp" '
   !skipping { print }
 ' "$readme" >"$tmp/README.md"
 mv "$tmp/README.md" "$readme"
-echo "README.md: tables of $(echo $names | wc -w) sweeps regenerated with $("$bin" --version)" >&2
+echo "README.md: tables of $(echo $names | wc -w) sweeps regenerated" >&2
