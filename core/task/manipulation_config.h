@@ -76,6 +76,10 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// the deduction guide C++20 makes implicit for aggregates; clang 14 (Debian 12's, the fuzz
+// preset's compiler) does not implement that yet
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 struct ManipulationConfig {
   LocalControllerConfig local;
