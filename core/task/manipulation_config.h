@@ -85,8 +85,8 @@ struct ManipulationConfig {
   LocalControllerConfig local;
   ConvergenceConfig convergence;
   GraspConfig grasp;
-  double explore_force = 0.1;      // exploration finger's contact force [N]
-  double explore_ramp = 0.0;       // grip -> exploration force ramp (FingerHybridControl) [s]
+  double explore_force = 0.1;  // exploration finger's contact force [N]
+  double explore_ramp = 0.0;   // grip -> exploration force ramp (FingerHybridControl) [s]
   bool auto_replan = true;
   double replan_delay = 0.06;  // contact lost this long: replan [s]
   // a re-approach that has not touched after this long starts again from the latest pose
