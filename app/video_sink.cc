@@ -45,6 +45,24 @@ Vec3 TipCentre(const mjModel* m, const mjData* d, Finger f) {
                  : Vec3(d->xpos[3 * tip], d->xpos[3 * tip + 1], d->xpos[3 * tip + 2]);
 }
 
+// the normal of finger f's pad at `point` (palm = world frame): from the tip centre out through
+// the point, the direction of the finger's normal force on the object
+Vec3 PadNormal(const mjModel* m, const mjData* d, Finger f, const Vec3& point) {
+  return (point - TipCentre(m, d, f)).normalized();
+}
+
+// ghost arrows of the desired normal forces, at the pads that touch (`touching`, `points`)
+void AddDesiredForces(const mjModel* m, const mjData* d,
+                      const std::array<bool, kNumFingers>& touching,
+                      const std::array<Vec3, kNumFingers>& points,
+                      const std::array<double, kNumFingers>& desired, Overlay* o) {
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    if (touching[i] && desired[i] > 0)
+      o->desired.push_back({points[i], desired[i] * PadNormal(m, d, f, points[i])});
+  }
+}
+
 // pads coloured by role, T/F/M/R labels, object (and target) frames, HUD, arrow scale
 Overlay BaseOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
                     const std::array<FingerRole, kNumFingers>& roles, const Pose& object,
@@ -52,6 +70,7 @@ Overlay BaseOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpe
   Overlay o;
   o.force_scale = out.force_scale;
   o.min_arrow_length = out.min_arrow_length;
+  o.desired_arrows = out.desired_forces;
   for (Finger f : kAllFingers) {
     const int g = mj_name2id(m, mjOBJ_GEOM, sim::SceneNames::TipPad(f).c_str());
     if (g >= 0) o.geom_colors.push_back({g, RoleColor(roles[Index(f)])});
@@ -117,12 +136,10 @@ class LiveVideo final : public FrameSink {
   }
 
   void OnFrame(const FrameContext& f) override {
-    std::array<FingerRole, kNumFingers> roles;
-    for (int i = 0; i < kNumFingers; ++i) roles[i] = f.command.finger[i].role;
     Job job;
     if (out_.overlays)
-      job.overlay = LiveOverlay(model_, f.world.data(), out_, roles, f.truth,
-                                f.command.target_valid ? &f.command.target : nullptr, {f.hud});
+      job.overlay = LiveOverlay(model_, f.world.data(), out_, f.command, f.truth,
+                                HudLines(f.truth.t, f.hud, f.command));
     // a storyboard tile where the phase, the regrasp state or the human's hold changes
     const int key = StoryKeyOf(f.command.task_phase, f.command.task_state, f.truth.human_holding);
     if (out_.storyboard && key != story_key_) {
@@ -266,10 +283,22 @@ RenderOptions RenderOptionsOf(const scenario::Scenario& s) {
 }
 
 Overlay LiveOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
-                    const std::array<FingerRole, kNumFingers>& roles, const sim::GroundTruth& truth,
-                    const Pose* target, std::vector<std::string> hud) {
-  Overlay o = BaseOverlay(m, d, out, roles, truth.object, target, std::move(hud));
+                    const ControlCommand& command, const sim::GroundTruth& truth,
+                    std::vector<std::string> hud) {
+  std::array<FingerRole, kNumFingers> roles;
+  std::array<bool, kNumFingers> touching;
+  std::array<Vec3, kNumFingers> points;
+  std::array<double, kNumFingers> desired;
+  for (int i = 0; i < kNumFingers; ++i) {
+    roles[i] = command.finger[i].role;
+    touching[i] = truth.pads[i].contacts > 0;
+    points[i] = truth.pads[i].point;
+    desired[i] = command.finger[i].force_desired;
+  }
+  Overlay o = BaseOverlay(m, d, out, roles, truth.object,
+                          command.target_valid ? &command.target : nullptr, std::move(hud));
   for (const sim::ContactTruth& c : truth.contacts) o.contacts.push_back({c.point, c.force});
+  AddDesiredForces(m, d, touching, points, desired, &o);
   return o;
 }
 
@@ -286,7 +315,8 @@ std::string StoryCaption(double t, int phase, int state, bool holding) {
   return buf;
 }
 
-TraceReplay::TraceReplay(const TraceTable& trace) : trace_(trace), reader_(trace) {
+TraceReplay::TraceReplay(const TraceTable& trace, std::vector<std::string> task_names)
+    : trace_(trace), reader_(trace), task_names_(std::move(task_names)) {
   reader_.Require(trace::Col::kQ);
   reader_.Require(trace::Col::kObjPos);
   reader_.Require(trace::Col::kObjQuat);
@@ -329,13 +359,19 @@ Overlay TraceReplay::OverlayAt(size_t i, const sim::World& world,
     target.linear() = r.target_quat.normalized().toRotationMatrix();
   }
   Overlay o = BaseOverlay(m, d, out, roles, ObjectPose(i), has_target ? &target : nullptr, Hud(i));
+  std::array<bool, kNumFingers> touching;
+  std::array<Vec3, kNumFingers> points;
+  std::array<double, kNumFingers> desired;
   for (Finger f : kAllFingers) {
     const auto& c = r.finger[Index(f)];
-    if (!(c.force_true > 0)) continue;
+    touching[Index(f)] = c.force_true > 0;
+    points[Index(f)] = c.point_true;
+    desired[Index(f)] = c.force_des;
     // the trace keeps force magnitudes: along the pad's normal (tip centre to point)
-    o.contacts.push_back(
-        {c.point_true, c.force_true * (c.point_true - TipCentre(m, d, f)).normalized()});
+    if (touching[Index(f)])
+      o.contacts.push_back({c.point_true, c.force_true * PadNormal(m, d, f, c.point_true)});
   }
+  AddDesiredForces(m, d, touching, points, desired, &o);
   return o;
 }
 
@@ -346,19 +382,52 @@ int TraceReplay::StoryKey(size_t i) const {
 
 std::vector<std::string> TraceReplay::Hud(size_t i) const {
   const trace::TraceRecord r = reader_.At(i);
-  char line[160];
-  const int state = TraceCode(r.state);
-  std::snprintf(line, sizeof(line), "t = %.2f s   %s%s%s   (replay)", r.time,
-                std::string(PhaseName(TraceCode(r.phase))).c_str(), state > 0 ? "  S" : "",
-                state > 0 ? std::to_string(state).c_str() : "");
-  std::string fingers;
-  for (Finger f : kAllFingers) {
-    const auto& c = r.finger[Index(f)];
-    fingers += std::string(fingers.empty() ? "" : "   ") + Letter(f) + " " +
-               std::string(RoleName(static_cast<FingerRole>(TraceCode(c.role)))) + "/" +
-               std::string(PrimitiveName(TraceCode(c.primitive))).substr(0, 4);  // fits 640 px
+  const int phase = TraceCode(r.phase), task = TraceCode(r.motion_id) - 1;
+  const bool in_task = phase == Code(TaskPhase::kHold) || phase == Code(TaskPhase::kTask) ||
+                       phase == Code(TaskPhase::kReplan);
+  const std::string name =
+      in_task && task >= 0 && task < static_cast<int>(task_names_.size()) ? task_names_[task] : "";
+  std::array<FingerRole, kNumFingers> roles;
+  std::array<int, kNumFingers> primitives;
+  for (int f = 0; f < kNumFingers; ++f) {
+    roles[f] = static_cast<FingerRole>(TraceCode(r.finger[f].role));
+    primitives[f] = TraceCode(r.finger[f].primitive);
   }
+  return HudLines(
+      r.time,
+      DescribeStatus(phase, TraceCode(r.fault), name, TraceCode(r.state), TraceCode(r.action)),
+      roles, primitives);
+}
+
+std::vector<std::string> HudLines(double t, const std::string& status,
+                                  const std::array<FingerRole, kNumFingers>& roles,
+                                  const std::array<int, kNumFingers>& primitives) {
+  char line[200];
+  std::snprintf(line, sizeof(line), "t = %.2f s   %s", t, status.c_str());
+  std::string fingers;
+  for (Finger f : kAllFingers)
+    fingers += std::string(fingers.empty() ? "" : "   ") + Letter(f) + " " +
+               std::string(RoleName(roles[Index(f)])) + "/" +
+               std::string(PrimitiveName(primitives[Index(f)])).substr(0, 4);  // fits 640 px
   return {line, fingers};
+}
+
+std::vector<std::string> HudLines(double t, const std::string& status,
+                                  const ControlCommand& command) {
+  std::array<FingerRole, kNumFingers> roles;
+  std::array<int, kNumFingers> primitives;
+  for (int f = 0; f < kNumFingers; ++f) {
+    roles[f] = command.finger[f].role;
+    primitives[f] = command.finger[f].primitive;
+  }
+  return HudLines(t, status, roles, primitives);
+}
+
+std::vector<std::string> TaskNames(const scenario::Scenario& s) {
+  std::vector<std::string> names;
+  if (s.controller.type == "manipulation")
+    for (const TaskSpec& t : s.controller.manipulation.tasks) names.push_back(t.name);
+  return names;
 }
 
 int RenderRun(const RenderArgs& a) {
@@ -375,7 +444,7 @@ int RenderRun(const RenderArgs& a) {
   if (s.outputs.width % 2 || s.outputs.height % 2)
     throw std::runtime_error("--width and --height must be even (H.264 yuv420p)");
   const TraceTable trace = TraceTable::ReadCsv(trace_path.string(), a.trace_partial);
-  const TraceReplay replay(trace);
+  const TraceReplay replay(trace, TaskNames(s));
   sim::World world(s);
   const auto t0 = std::chrono::steady_clock::now();
 

@@ -26,16 +26,31 @@ std::unique_ptr<FrameSink> MakeVideoSink(const sim::World& world, const scenario
 RenderOptions RenderOptionsOf(const scenario::Scenario& s);
 
 // the overlay of a live state: the true contact forces on the object (GroundTruth::contacts),
-// pads coloured by role, finger labels, object and target frames, HUD lines
+// the command's desired normal forces (ghost arrows, shown if out.desired_forces), pads
+// coloured by the command's roles, finger labels, object and target frames, HUD lines
 Overlay LiveOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpec& out,
-                    const std::array<FingerRole, kNumFingers>& roles, const sim::GroundTruth& truth,
-                    const Pose* target, std::vector<std::string> hud);
+                    const ControlCommand& command, const sim::GroundTruth& truth,
+                    std::vector<std::string> hud);
+
+// the HUD of a moment, live or replayed alike: "t = 1.23 s   task: turn [S2, A4 R Exploration]"
+// (`status`: Controller::Describe() live, DescribeStatus from the trace's codes in a replay) and
+// the fingers' roles and primitives, "T grip/comp   F expl/hybr ..."
+std::vector<std::string> HudLines(double t, const std::string& status,
+                                  const std::array<FingerRole, kNumFingers>& roles,
+                                  const std::array<int, kNumFingers>& primitives);
+std::vector<std::string> HudLines(double t, const std::string& status,
+                                  const ControlCommand& command);
+
+// the names of the scenario's tasks, in order (`task/motion_id` - 1 indexes them)
+std::vector<std::string> TaskNames(const scenario::Scenario& s);
 
 // a finished run's trace, put back into a world row by row (joint angles and the true object
 // pose; forces along each pad's normal, since the trace keeps magnitudes)
 class TraceReplay {
  public:
-  explicit TraceReplay(const TraceTable& trace);  // throws if a needed column is missing
+  // throws if a needed column is missing; `task_names` (TaskNames) name the running task in
+  // the HUD
+  explicit TraceReplay(const TraceTable& trace, std::vector<std::string> task_names = {});
   size_t rows() const { return trace_.rows(); }
   const std::vector<double>& time() const { return trace_.time(); }
   // the row at or before t
@@ -44,7 +59,8 @@ class TraceReplay {
   void Apply(size_t row, sim::World* world) const;
   // the overlay of the row (call after Apply)
   Overlay OverlayAt(size_t row, const sim::World& world, const scenario::OutputSpec& out) const;
-  // "t = 1.23 s  phase task  S2" and the fingers' roles and primitives
+  // the HUD of the row, as the live one (HudLines) from the trace's phase, fault, task, regrasp
+  // state and action, roles and primitives
   std::vector<std::string> Hud(size_t row) const;
   // the true object pose of the row
   Pose ObjectPose(size_t row) const;
@@ -54,6 +70,7 @@ class TraceReplay {
  private:
   const TraceTable& trace_;
   trace::RecordReader reader_;
+  std::vector<std::string> task_names_;
 };
 
 // storyboard caption of a moment: time, phase and regrasp state

@@ -40,6 +40,7 @@ constexpr char kKeyHelp[] =
     "0          free camera (mouse: left rotate, right pan, scroll zoom)\n"
     "1..9       the scenario's cameras\n"
     "A          force arrows\n"
+    "D          desired forces (ghost arrows)\n"
     "C          contact points\n"
     "O          object and target frames (O')\n"
     "R          finger roles (pad colours)\n"
@@ -105,14 +106,9 @@ class LiveSource final : public Source {
   }
 
   Overlay MakeOverlay() const override {
-    std::array<FingerRole, kNumFingers> roles;
-    for (int i = 0; i < kNumFingers; ++i) roles[i] = cmd_.finger[i].role;
-    char hud[200];
-    std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", truth_.t, controller_->Describe().c_str());
-    std::vector<std::string> lines = {hud};
+    std::vector<std::string> lines = HudLines(truth_.t, controller_->Describe(), cmd_);
     if (!error_.empty()) lines.push_back("stopped: " + error_);
-    return LiveOverlay(world_->model(), world_->data(), s_.outputs, roles, truth_,
-                       cmd_.target_valid ? &cmd_.target : nullptr, lines);
+    return LiveOverlay(world_->model(), world_->data(), s_.outputs, cmd_, truth_, lines);
   }
 
   std::vector<PlotSample> Plot() const override { return {plot_.begin(), plot_.end()}; }
@@ -164,7 +160,7 @@ class ReplaySource final : public Source {
       : s_(s),
         trace_(TraceTable::ReadCsv(trace_path, partial)),
         reader_(trace_),
-        replay_(trace_),
+        replay_(trace_, TaskNames(s)),
         world_(s_) {
     if (trace_.rows() == 0) throw std::runtime_error(trace_path + ": the trace is empty");
     Seek(trace_.time().front());
@@ -216,12 +212,14 @@ class ReplaySource final : public Source {
 struct Toggles {
   bool arrows = true, points = true, frames = true, roles = true, labels = true, hud = true,
        plots = true, help = false;
+  bool desired = false;  // starts as the scenario's outputs.desired_forces
 };
 
 class Viewer {
  public:
   Viewer(const scenario::Scenario& s, std::unique_ptr<Source> source, const ViewArgs& a)
       : s_(s), source_(std::move(source)), script_(Split(a.script)) {
+    toggles_.desired = s.outputs.desired_forces;
     if (!glfwInit())
       throw std::runtime_error(
           "cannot open a window: GLFW could not start (no X display? set DISPLAY, or run "
@@ -409,6 +407,9 @@ class Viewer {
       case GLFW_KEY_A:
         toggles_.arrows = !toggles_.arrows;
         break;
+      case GLFW_KEY_D:
+        toggles_.desired = !toggles_.desired;
+        break;
       case GLFW_KEY_C:
         toggles_.points = !toggles_.points;
         break;
@@ -542,6 +543,7 @@ class Viewer {
     Overlay o = source_->MakeOverlay();
     o.force_arrows = toggles_.arrows;
     o.contact_points = toggles_.points;
+    o.desired_arrows = toggles_.desired;
     if (!toggles_.frames) o.object.valid = o.target.valid = false;
     if (!toggles_.roles) o.geom_colors.clear();
     if (!toggles_.labels) o.labels.clear();

@@ -114,9 +114,7 @@ class RunOutputs {
   // a video frame where one is due; the HUD says what the controller does
   void Frame(FrameContext f, const Controller& controller) {
     if (!video_ || f.truth.t + 1e-9 < next_frame_) return;
-    char hud[160];
-    std::snprintf(hud, sizeof(hud), "t = %.2f s   %s", f.truth.t, controller.Describe().c_str());
-    f.hud = hud;
+    f.hud = controller.Describe();
     video_->OnFrame(f);
     next_frame_ += 1.0 / s_.outputs.fps;
   }

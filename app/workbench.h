@@ -26,7 +26,7 @@ struct FrameContext {
   const sim::GroundTruth& truth;
   const SensorFrame& sensed;
   const ControlCommand& command;
-  std::string hud;
+  std::string hud;  // what the controller says it does (Controller::Describe)
 };
 
 class FrameSink {

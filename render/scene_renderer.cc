@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
@@ -31,25 +32,53 @@ void Disc(double x, double y, double r) {
 }
 
 // an arrow from (x0, y0) to (x1, y1) in pixels, grown by `grow` on every side (for the outline)
-void Arrow2d(double x0, double y0, double x1, double y1, double scale, double grow) {
+// a 2-D arrow from (x0, y0) to (x1, y1) as its outline polygon, `grow` px wider all round:
+// tail, shaft to the head base, head wing, tip, and back down the other side
+struct ArrowShape {
+  std::array<std::array<double, 2>, 7> p{};
+  bool valid = false;
+};
+ArrowShape ArrowPolygon(double x0, double y0, double x1, double y1, double scale, double grow) {
+  ArrowShape a;
   const double dx = x1 - x0, dy = y1 - y0, len = std::hypot(dx, dy);
-  if (len < 1e-6) return;
+  if (len < 1e-6) return a;
   const double ux = dx / len, uy = dy / len, nx = -uy, ny = ux;
   const double head = std::min(kHeadLength * scale, 0.45 * len);
   const double sw = kShaftHalfWidth * scale + grow, hw = kHeadHalfWidth * scale + grow;
   const double bx = x0 - grow * ux, by = y0 - grow * uy;          // tail
   const double hx = x1 - head * ux, hy = y1 - head * uy;          // head base
   const double tx = x1 + 2 * grow * ux, ty = y1 + 2 * grow * uy;  // tip
+  a.p = {{{bx + sw * nx, by + sw * ny},
+          {hx + sw * nx, hy + sw * ny},
+          {hx + hw * nx, hy + hw * ny},
+          {tx, ty},
+          {hx - hw * nx, hy - hw * ny},
+          {hx - sw * nx, hy - sw * ny},
+          {bx - sw * nx, by - sw * ny}}};
+  a.valid = true;
+  return a;
+}
+
+// filled
+void Arrow2d(double x0, double y0, double x1, double y1, double scale, double grow) {
+  const ArrowShape a = ArrowPolygon(x0, y0, x1, y1, scale, grow);
+  if (!a.valid) return;
+  const auto& p = a.p;
   glBegin(GL_QUADS);
-  glVertex2d(bx + sw * nx, by + sw * ny);
-  glVertex2d(bx - sw * nx, by - sw * ny);
-  glVertex2d(hx - sw * nx, hy - sw * ny);
-  glVertex2d(hx + sw * nx, hy + sw * ny);
+  for (int k : {0, 1, 5, 6}) glVertex2d(p[k][0], p[k][1]);
   glEnd();
   glBegin(GL_TRIANGLES);
-  glVertex2d(hx + hw * nx, hy + hw * ny);
-  glVertex2d(hx - hw * nx, hy - hw * ny);
-  glVertex2d(tx, ty);
+  for (int k : {2, 3, 4}) glVertex2d(p[k][0], p[k][1]);
+  glEnd();
+}
+
+// outline only: a ghost arrow that leaves what is under it visible
+void ArrowOutline2d(double x0, double y0, double x1, double y1, double scale, float width) {
+  const ArrowShape a = ArrowPolygon(x0, y0, x1, y1, scale, 0.0);
+  if (!a.valid) return;
+  glLineWidth(width);
+  glBegin(GL_LINE_LOOP);
+  for (const auto& v : a.p) glVertex2d(v[0], v[1]);
   glEnd();
 }
 
@@ -225,18 +254,21 @@ void SceneRenderer::DrawOnTop(const Overlay& overlay, const mjrRect& vp) {
     double x0, y0, x1, y1;
     bool arrow;
   };
-  std::vector<Screen> marks;
-  for (const OverlayContact& c : overlay.contacts) {
+  const auto screen = [&](const OverlayContact& c, bool arrows, std::vector<Screen>* out) {
     Screen s{};
-    if (!Project(c.position, vp, &s.x0, &s.y0)) continue;
+    if (!Project(c.position, vp, &s.x0, &s.y0)) return;
     const double f = c.force.norm();
-    s.arrow = overlay.force_arrows && f > 1e-6;
+    s.arrow = arrows && f > 1e-6;
     if (s.arrow) {
       const double len = std::max(overlay.force_scale * f, overlay.min_arrow_length);
       if (!Project(c.position + len / f * c.force, vp, &s.x1, &s.y1)) s.arrow = false;
     }
-    marks.push_back(s);
-  }
+    out->push_back(s);
+  };
+  std::vector<Screen> marks, ghosts;
+  for (const OverlayContact& c : overlay.contacts) screen(c, overlay.force_arrows, &marks);
+  if (overlay.desired_arrows)
+    for (const OverlayContact& c : overlay.desired) screen(c, true, &ghosts);
   // dark outlines first, then the colours, so overlapping arrows stay readable
   glColor4f(0.05f, 0.05f, 0.05f, 1.f);
   for (const Screen& s : marks) {
@@ -249,6 +281,13 @@ void SceneRenderer::DrawOnTop(const Overlay& overlay, const mjrRect& vp) {
   Color(overlay_colors::kContact);
   for (const Screen& s : marks)
     if (overlay.contact_points) Disc(s.x0, s.y0, kDotRadius * scale);
+  // the desired forces last, as outlines: dark under cyan, so a true arrow stays visible inside
+  glColor4f(0.05f, 0.05f, 0.05f, 1.f);
+  for (const Screen& s : ghosts)
+    if (s.arrow) ArrowOutline2d(s.x0, s.y0, s.x1, s.y1, scale, static_cast<float>(4 * scale));
+  Color(overlay_colors::kDesired);
+  for (const Screen& s : ghosts)
+    if (s.arrow) ArrowOutline2d(s.x0, s.y0, s.x1, s.y1, scale, static_cast<float>(2 * scale));
 
   glMatrixMode(GL_MODELVIEW);
   glPopMatrix();

@@ -100,6 +100,8 @@ struct ControlCommand {
   // the controller's codes (for the ManipulationController Code(RegraspState) and
   // Code(TaskPhase), core/task/phases.h): the trace keeps numbers
   int task_state = 0;  // regrasp FSM state code (1..5 = S1..S5 while regrasping)
+  // the regrasp action running (1..13 = A1..A13; 0 outside a regrasp task and in its final hold)
+  int task_action = 0;
   int task_phase = 0;  // phase code (approach, grasp, hold, manipulate, ...)
   // the grasp is stable: the human holding the object may let go (paper Fig. 5)
   bool release_object = false;

@@ -424,6 +424,7 @@ void VisitOutputs(Archive& a, const std::vector<CameraSpec>& cams, double durati
   a.Visit("overlays", &o->overlays);
   a.Visit("force_scale", &o->force_scale, Range::OpenClosed(0, 1));
   a.Visit("min_arrow_length", &o->min_arrow_length, Range::Closed(0, 0.2));
+  a.Visit("desired_forces", &o->desired_forces);
   a.Visit("storyboard", &o->storyboard);
   a.Visit("trace_decimation", &o->trace_decimation, Range::Closed(1, 100000));
 }

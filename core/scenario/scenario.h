@@ -110,6 +110,7 @@ struct OutputSpec {
   bool overlays = true;
   double force_scale = 0.02;        // force arrow length per newton in the video [m/N]
   double min_arrow_length = 0.012;  // shortest arrow for a non-zero force [m]
+  bool desired_forces = false;      // ghost arrows of the desired normal forces in the video
   bool storyboard = true;           // figures/storyboard.png with a video: a frame per state change
   int trace_decimation = 1;         // write every n-th control tick
 };

@@ -96,6 +96,7 @@ ControlCommand ManipulationController::Command(const SensorFrame& frame) {
   }
   cmd.task_phase = Code(paused && phase >= TaskPhase::kHold ? TaskPhase::kReplan : phase);
   cmd.task_state = Code(regrasp_state());
+  cmd.task_action = sequencer_.regrasp_action();
   cmd.release_object = phase >= TaskPhase::kReleaseRequested;
   if (ctx_.object) {
     Vec3 r, p;
@@ -117,9 +118,9 @@ ControlCommand ManipulationController::Command(const SensorFrame& frame) {
 }
 
 std::string ManipulationController::Describe() const {
-  std::string s(ToString(phase()));
-  if (fault() != TaskFault::kNone) s += std::string(" (") + std::string(ToString(fault())) + ")";
-  if (handed_over_) s += sequencer_.Describe(ctx_);
+  std::string s = DescribeStatus(Code(phase()), Code(fault()),
+                                 handed_over_ ? sequencer_.task_name(ctx_) : std::string_view(),
+                                 Code(regrasp_state()), sequencer_.regrasp_action());
   for (int i = 0; i < kNumFingers; ++i)
     if (ctx_.finger[i].replanning) s += std::string(" (") + kFingerLetter[i] + " re-approaching)";
   return s;

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "core/task/regrasp_planner.h"
+
 namespace inhand {
 namespace {
 
@@ -19,5 +21,23 @@ std::string_view ToString(TaskFault f) { return NameOfCode(kFaultNames, Code(f))
 std::string_view PhaseName(int code) { return NameOfCode(kPhaseNames, code); }
 std::string_view StateName(int code) { return NameOfCode(kStateNames, code); }
 std::string_view FaultName(int code) { return NameOfCode(kFaultNames, code); }
+
+std::string_view ActionName(int code) {
+  const auto& actions = RegraspActions();
+  if (code == 0) return "none";
+  return code > 0 && code <= static_cast<int>(actions.size()) ? actions[code - 1].name : "?";
+}
+
+std::string DescribeStatus(int phase, int fault, std::string_view task, int state, int action) {
+  std::string s(PhaseName(phase));
+  if (fault != 0) s += " (" + std::string(FaultName(fault)) + ")";
+  if (!task.empty()) s += ": " + std::string(task);
+  if (state > 0) {
+    s += " [" + std::string(StateName(state));
+    if (action > 0) s += ", " + std::string(ActionName(action));
+    s += "]";
+  }
+  return s;
+}
 
 }  // namespace inhand

@@ -13,6 +13,7 @@
 // an auto-replan (kReplan) returns to the phase it interrupted.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "core/common/types.h"
@@ -64,5 +65,13 @@ std::string_view ToString(TaskFault f);
 std::string_view PhaseName(int code);
 std::string_view StateName(int code);
 std::string_view FaultName(int code);
+// a regrasp action code (ControlCommand::task_action): "none", "A1 TFMR Rotate", ...,
+// "A13 T Exploration"; "?" for anything else
+std::string_view ActionName(int code);
+
+// what the controller does, as the HUD shows it, from the codes the command (and the trace)
+// carries: "task: turn [S2, A4 R Exploration]", "end (task timeout)". `task`: the running
+// task's name ("" for none); `state` and `action`: 0 outside a regrasp task
+std::string DescribeStatus(int phase, int fault, std::string_view task, int state, int action);
 
 }  // namespace inhand

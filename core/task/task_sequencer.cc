@@ -135,15 +135,13 @@ void TaskSequencer::Step(TaskContext* ctx, const SensorFrame& frame) {
   if (done) NextTask(ctx, frame);
 }
 
-std::string TaskSequencer::Describe(const TaskContext& ctx) const {
+int TaskSequencer::regrasp_action() const {
+  return regrasping_ && !gait_.planner().done() ? gait_.planner().action().id : 0;
+}
+
+std::string_view TaskSequencer::task_name(const TaskContext& ctx) const {
   if (phase_ != TaskPhase::kTask && phase_ != TaskPhase::kHold) return {};
-  std::string s;
-  const TaskSpec& t = ctx.config->tasks[index_];
-  if (!t.name.empty()) s += ": " + t.name;
-  if (regrasping_)
-    s += " [" + std::string(ToString(gait_.planner().state())) + ", " +
-         std::string(gait_.planner().action().name) + "]";
-  return s;
+  return ctx.config->tasks[index_].name;
 }
 
 }  // namespace inhand

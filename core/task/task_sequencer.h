@@ -11,7 +11,7 @@
 // timeout, or an auto-replan episode past its own, is a fault: the sequencer stops and holds.
 #pragma once
 
-#include <string>
+#include <string_view>
 
 #include "core/task/auto_replan.h"
 #include "core/task/ctask_runner.h"
@@ -36,8 +36,11 @@ class TaskSequencer {
   // counts task starts (ControlCommand::motion_id)
   int motion_id() const { return motion_id_; }
   bool regrasping() const { return regrasping_; }
-  // the running task's name and, in a regrasp task, its FSM state and action
-  std::string Describe(const TaskContext& ctx) const;
+  // the regrasp action running (RegraspAction::id), 0 outside a regrasp task and once its
+  // plan is done (the final hold)
+  int regrasp_action() const;
+  // the running task's name; empty outside the hold and task phases
+  std::string_view task_name(const TaskContext& ctx) const;
 
  private:
   void StartTask(TaskContext* ctx, const SensorFrame& frame);

@@ -17,6 +17,7 @@ std::vector<CodeName> CodesUntilUnknown(std::string_view (*name)(int)) {
 std::vector<CodeName> StateCodes() { return CodesUntilUnknown(StateName); }
 std::vector<CodeName> PhaseCodes() { return CodesUntilUnknown(PhaseName); }
 std::vector<CodeName> FaultCodes() { return CodesUntilUnknown(FaultName); }
+std::vector<CodeName> ActionCodes() { return CodesUntilUnknown(ActionName); }
 std::vector<CodeName> PrimitiveCodes() { return CodesUntilUnknown(PrimitiveName); }
 std::vector<CodeName> RoleCodes() {
   return CodesUntilUnknown([](int r) { return RoleName(static_cast<FingerRole>(r)); });
@@ -75,6 +76,10 @@ const std::vector<ColumnGroup> kGroups = {
      "regrasp FSM state, 0 outside the regrasp planner (`RegraspState`, core/task/phases.h; "
      "paper Fig. 4)",
      StateCodes, [](R& r, int) { return &r.state; }},
+    {Col::kAction, "task/action", k1, kRun, "", kCtl,
+     "the regrasp FSM's running action A1..A13 (paper Fig. 4), 0 outside a regrasp task and in "
+     "its final hold (`RegraspActions`, core/task/regrasp_planner.h)",
+     ActionCodes, [](R& r, int) { return &r.action; }},
     {Col::kPhase, "task/phase", k1, kRun, "", kCtl,
      "human-robot statechart phase (`TaskPhase`, core/task/phases.h; paper Fig. 5)", PhaseCodes,
      [](R& r, int) { return &r.phase; }},
@@ -210,6 +215,7 @@ void TraceRecord::SetCommand(const ControlCommand& c) {
   motion_active = c.motion_active;
   motion_id = c.motion_id;
   state = c.task_state;
+  action = c.task_action;
   phase = c.task_phase;
   fault = c.fault;
   pending = c.pending;

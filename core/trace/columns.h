@@ -27,7 +27,7 @@ enum class Col : int {
   kTime,
   kObjPos, kObjQuat, kObjVel, kObjAngvel, kRelRot, kCumRot,
   kEstPos, kEstQuat, kTargetPos, kTargetQuat,
-  kDesRot, kDesTrans, kMotionActive, kMotionId, kState, kPhase, kFault, kPending,
+  kDesRot, kDesTrans, kMotionActive, kMotionId, kState, kAction, kPhase, kFault, kPending,
   kContact, kForce, kForceTrue, kForceDes, kPoint, kPointTrue, kRole, kPrimitive,  // per finger
   kQ, kQDes,                                                                          // per joint
   kHolding, kOtherContacts,
@@ -51,7 +51,8 @@ struct TraceRecord {
   Vec3 target_pos = Vec3::Zero();
   Quat target_quat = Quat::Identity();
   Vec3 des_rot = Vec3::Zero(), des_trans = Vec3::Zero();
-  double motion_active = 0, motion_id = 0, state = 0, phase = 0, fault = 0, pending = 0;
+  double motion_active = 0, motion_id = 0, state = 0, action = 0, phase = 0, fault = 0;
+  double pending = 0;
   struct FingerColumns {
     double contact = 0, force = 0, force_true = 0, force_des = 0;
     Vec3 point = Vec3::Zero(), point_true = Vec3::Zero();

@@ -14,7 +14,10 @@
 #include "app/video_sink.h"
 #include "core/scenario/scenario.h"
 #include "core/sim/world.h"
+#include "core/task/phases.h"
+#include "core/trace/columns.h"
 #include "core/trace/trace_table.h"
+#include "core/trace/trace_writer.h"
 #include "render/gl_context.h"
 #include "render/scene_renderer.h"
 #include "tests/render/image_checks.h"
@@ -75,6 +78,50 @@ TEST_F(Fig8FrameTest, EachGrippingFingersForceArrowIsLongerThan15Px) {
     EXPECT_GT(length, 15.0) << "finger " << kFingerLetter[k] << ": " << n << " px";
     std::printf("finger %c: force arrow %.0f px long (%d px)\n", kFingerLetter[k], length, n);
   }
+}
+
+// the desired forces as ghost arrows: off by default, one cyan outline per gripping finger when
+// on, and that cyan is nowhere else in the picture (objects, roles, true-force arrows)
+TEST_F(Fig8FrameTest, DesiredForcesAreGhostArrowsInTheirOwnColour) {
+  Overlay full = Full();
+  ASSERT_EQ(full.desired.size(), 4u) << "every gripping finger has a desired force";
+  EXPECT_FALSE(full.desired_arrows) << "outputs.desired_forces is off by default";
+  const Frame off = Render(full);
+  EXPECT_EQ(testimg::Count(off, testimg::IsDesired), 0) << "cyan without the ghost arrows";
+  for (size_t k = 0; k < full.desired.size(); ++k) {
+    Overlay one = full;
+    one.desired_arrows = true;
+    one.desired = {full.desired[k]};
+    const int n = testimg::Count(Render(one), testimg::IsDesired);
+    EXPECT_GT(n, 40) << "finger " << k << ": the ghost outline's pixels";
+    std::printf("desired force %zu: %.2f N, ghost outline %d px\n", k, full.desired[k].force.norm(),
+                n);
+  }
+}
+
+// a replay's HUD is the live one, from the trace's codes: time, phase, task, state and action
+TEST(TraceReplayHud, ShowsTimePhaseTaskStateAndAction) {
+  const std::string path = testing::TempDir() + "/hud_trace.csv";
+  {
+    TraceWriter w(path);
+    trace::DeclareColumns(&w);
+    trace::TraceRecord r;
+    r.time = 1.5;
+    r.phase = Code(TaskPhase::kTask);
+    r.motion_id = 2;  // the second task
+    r.state = Code(RegraspState::kS2);
+    r.action = 2;  // A2 TFM Rotate
+    r.finger[3].role = static_cast<int>(FingerRole::kExplore);
+    trace::WriteRecord(r, &w);
+    w.Finalize();
+  }
+  const TraceTable t = TraceTable::ReadCsv(path);
+  const app::TraceReplay replay(t, {"hold", "gait"});
+  const std::vector<std::string> hud = replay.Hud(0);
+  ASSERT_EQ(hud.size(), 2u);
+  EXPECT_EQ(hud[0], "t = 1.50 s   task: gait [S2, A2 TFM Rotate]");
+  EXPECT_EQ(hud[0], "t = 1.50 s   " + DescribeStatus(6, 0, "gait", 2, 2)) << "the live HUD's text";
+  EXPECT_NE(hud[1].find("R explore/"), std::string::npos) << hud[1];
 }
 
 TEST_F(Fig8FrameTest, ObjectTextureHasContrast) {

@@ -1,5 +1,5 @@
 // Pixel classes and statistics the picture tests share: the object's two checker colours,
-// the force arrows' magenta, and whole-image measures.
+// the force arrows' magenta, the desired forces' cyan, and whole-image measures.
 #pragma once
 
 #include <cmath>
@@ -20,6 +20,8 @@ inline bool IsObjectLight(const uint8_t* p) {
 }
 // the force arrows' magenta (0.95, 0.1, 0.85)
 inline bool IsForce(const uint8_t* p) { return p[0] > 170 && p[1] < 90 && p[2] > 150; }
+// the desired forces' ghost outlines, cyan (0, 0.95, 0.95)
+inline bool IsDesired(const uint8_t* p) { return p[0] < 90 && p[1] > 190 && p[2] > 190; }
 
 template <typename Pred>
 int Count(const Frame& f, Pred pred) {

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "core/task/phases.h"
+#include "core/task/regrasp_planner.h"
 #include "core/trace/trace_diff.h"
 #include "core/trace/trace_table.h"
 #include "tests/workbench/gait_measure.h"
@@ -32,7 +33,7 @@ void ExpectMatchesGolden(const std::string& name) {
       "finger/R/point_true/*=5e-4,finger/T/role=0,finger/F/role=0,finger/M/role=0,"
       "finger/R/role=0,finger/T/primitive=0,finger/F/primitive=0,finger/M/primitive=0,"
       "finger/R/primitive=0,finger/T/contact=0,finger/F/contact=0,finger/M/contact=0,"
-      "finger/R/contact=0,task/state=0,task/phase=0");
+      "finger/R/contact=0,task/state=0,task/action=0,task/phase=0");
 }
 
 TEST(GaitSnapshot, Fig9RingExplorationTraceMatchesTheGolden) {
@@ -73,11 +74,30 @@ TEST(GaitAcceptance, Fig9RingExploresAtTheSmallForce) {
 
 // Fig. 10: one period of role switching, R, M, F, T exploring in turn, every change through S1
 TEST(GaitAcceptance, Fig10OnePeriodOfRoleSwitching) {
-  const auto r = testing::RunPaper("fig10_finger_gait", testing::FreshDir("run"));
+  const std::string dir = testing::FreshDir("run");
+  const auto r = testing::RunPaper("fig10_finger_gait", dir);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
+  // the trace names the action the FSM runs (task/action), each in its entry state: per
+  // explorer (R, M, F, T) exploration, rotation by the other three, grip (paper Fig. 4)
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
+  const auto& action = t.Column("task/action");
+  const auto& state = t.Column("task/state");
+  std::string actions;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    const int a = static_cast<int>(std::lround(action[i]));
+    if (a == 0) continue;
+    ASSERT_GE(a, 1);
+    ASSERT_LE(a, 13);
+    EXPECT_EQ(std::lround(state[i]), Code(RegraspActions()[a - 1].entry))
+        << ActionName(a) << " at t = " << t.time()[i];
+    const std::string name(ActionName(a));  // "A4 R Exploration"
+    if (i == 0 || std::lround(action[i - 1]) != a)
+      actions += (actions.empty() ? "" : " ") + name.substr(0, name.find(' '));
+  }
+  EXPECT_EQ(actions, "A4 A2 A3 A7 A5 A6 A10 A8 A9 A13 A11 A12");
   EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), 1.0);
   // four 10 deg steps, from the true pose
   EXPECT_NEAR(testing::Metric(r, "rotation.cumulative_x_rad"), 4 * 0.1745, 0.05);
