@@ -22,6 +22,7 @@
 
 #include "app/report.h"
 #include "app/workbench.h"
+#include "core/scenario/document.h"
 #include "core/scenario/scenario.h"
 
 extern char** environ;
@@ -48,6 +49,12 @@ using Grid = std::vector<Axis>;
                          const std::string& what) {
   throw std::runtime_error(file + ":" + std::to_string(node.Mark().line + 1) + ": " + key + ": " +
                            what);
+}
+
+// a plain value (text or a number) of a sweep file, located when it is a list or a mapping
+std::string Text(const std::string& file, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) FailAt(file, node, key, "must be a plain value, not a list or mapping");
+  return node.Scalar();
 }
 
 // a node as flow-style YAML text, as `--set key=value` reads it back
@@ -142,7 +149,7 @@ Grid ParseGrid(const YAML::Node& node, const std::string& file, const std::strin
   if (!node.IsMap()) FailAt(file, node, where, "must be a mapping of key.path: [values]");
   Grid grid;
   for (const auto& kv : node) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = Text(file, kv.first, where);
     const std::string path = where + "." + name;
     Axis a;
     a.name = name;
@@ -160,7 +167,7 @@ Grid ParseGrid(const YAML::Node& node, const std::string& file, const std::strin
     std::optional<YAML::Node> labels;
     if (kv.second.IsMap()) {
       for (const auto& sub : kv.second) {
-        const std::string key = sub.first.as<std::string>();
+        const std::string key = Text(file, sub.first, path);
         if (key == "label")
           labels = sub.second;
         else
@@ -174,7 +181,7 @@ Grid ParseGrid(const YAML::Node& node, const std::string& file, const std::strin
       if (!labels->IsSequence() || labels->size() != a.values.size())
         FailAt(file, *labels, path + ".label",
                "must be a list of " + std::to_string(a.values.size()) + " names");
-      for (const auto& l : *labels) a.labels.push_back(l.as<std::string>());
+      for (const auto& l : *labels) a.labels.push_back(Text(file, l, path + ".label"));
     } else {
       for (const auto& v : a.values) a.labels.push_back(v.front());
     }
@@ -188,10 +195,10 @@ std::vector<std::string> ParseSets(const YAML::Node& node, const std::string& fi
   std::vector<std::string> sets;
   if (node.IsMap()) {
     for (const auto& kv : node)
-      sets.push_back(kv.first.as<std::string>() + "=" + FlowText(kv.second));
+      sets.push_back(Text(file, kv.first, "set") + "=" + FlowText(kv.second));
   } else if (node.IsSequence()) {
     for (const auto& item : node) {
-      const std::string s = item.as<std::string>();
+      const std::string s = Text(file, item, "set");
       if (s.find('=') == std::string::npos || s.front() == '=')
         FailAt(file, item, "set", "expected key.path=value, got '" + s + "'");
       sets.push_back(s);
@@ -200,6 +207,21 @@ std::vector<std::string> ParseSets(const YAML::Node& node, const std::string& fi
     FailAt(file, node, "set", "must be a mapping key.path: value or a list of key.path=value");
   }
   return sets;
+}
+
+// a sweep file's text: a regular file of at most a scenario file's size
+std::string ReadSweepText(const std::string& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw std::runtime_error(file + ": not a regular file");
+  if (fs::file_size(file, ec) > scenario::DocumentLimits::kMaxBytes)
+    throw std::runtime_error(file + ": larger than " +
+                             std::to_string(scenario::DocumentLimits::kMaxBytes >> 20) +
+                             " MiB (the limit for a sweep file)");
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in) throw std::runtime_error(file + ": cannot read");
+  return ss.str();
 }
 
 // a sweep file is YAML with a top-level `scenario:` key (no scenario has one); anything else is
@@ -559,31 +581,31 @@ SweepPlan PlanSweep(const SweepArgs& a) {
   std::vector<std::string> common, seeds;
   if (IsSweepFile(a.input)) {
     const std::string& file = a.input;
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(file);
-    } catch (const YAML::Exception& e) {
-      throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+    // checked as a scenario file is: one document, no duplicate keys, bounded
+    const YAML::Node root = scenario::ParseDocument(ReadSweepText(file), file, true);
     static const std::set<std::string> kKeys = {"scenario", "name",    "description",
                                                 "set",      "seeds",   "grid",
                                                 "grids",    "metrics", "rms_metric"};
     for (const auto& kv : root)
-      if (!kKeys.count(kv.first.as<std::string>()))
-        FailAt(file, kv.first, kv.first.as<std::string>(), "unknown key");
+      if (!kKeys.count(Text(file, kv.first, "")))
+        FailAt(file, kv.first, kv.first.Scalar(), "unknown key");
     const fs::path base = fs::path(file).parent_path();
-    plan.scenario = fs::weakly_canonical(fs::absolute(base / root["scenario"].as<std::string>()));
+    plan.scenario =
+        fs::weakly_canonical(fs::absolute(base / Text(file, root["scenario"], "scenario")));
     if (!fs::is_regular_file(plan.scenario))
       FailAt(file, root["scenario"], "scenario", "no such file: " + plan.scenario);
-    plan.name = root["name"] ? root["name"].as<std::string>() : fs::path(file).stem().string();
+    // the sweep's folder is runs/sweeps/<name>: a name must not leave it
+    plan.name = root["name"] ? Text(file, root["name"], "name") : fs::path(file).stem().string();
+    if (root["name"] && !scenario::IsSafeName(plan.name))
+      FailAt(file, root["name"], "name", scenario::SafeNameRule() + ", got '" + plan.name + "'");
     if (root["set"]) common = ParseSets(root["set"], file);
     if (const YAML::Node n = root["seeds"]) {
       if (n.IsSequence()) {
         std::string text;
-        for (const auto& v : n) text += (text.empty() ? "" : ",") + v.as<std::string>();
+        for (const auto& v : n) text += (text.empty() ? "" : ",") + Text(file, v, "seeds");
         seeds = ParseSeeds(text, file + ":" + std::to_string(n.Mark().line + 1) + ": seeds");
       } else {
-        seeds = ParseSeeds(n.as<std::string>(),
+        seeds = ParseSeeds(Text(file, n, "seeds"),
                            file + ":" + std::to_string(n.Mark().line + 1) + ": seeds");
       }
     }
@@ -597,9 +619,9 @@ SweepPlan PlanSweep(const SweepArgs& a) {
     }
     if (const YAML::Node m = root["metrics"]) {
       if (!m.IsSequence()) FailAt(file, m, "metrics", "must be a list of metric keys");
-      for (const auto& k : m) plan.metrics.push_back(k.as<std::string>());
+      for (const auto& k : m) plan.metrics.push_back(Text(file, k, "metrics"));
     }
-    if (root["rms_metric"]) plan.rms_metric = root["rms_metric"].as<std::string>();
+    if (root["rms_metric"]) plan.rms_metric = Text(file, root["rms_metric"], "rms_metric");
   } else {
     if (!fs::is_regular_file(a.input)) throw std::runtime_error(a.input + ": no such file");
     if (a.grids.empty() && a.seeds.empty())

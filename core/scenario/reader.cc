@@ -1,13 +1,17 @@
 #include "core/scenario/reader.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <sstream>
 
 namespace inhand::scenario {
 namespace {
 
+// 10 significant digits: a limit like 2147483647 reads as itself, not as 2.14748e+09
 std::string FormatNumber(double v) {
   std::ostringstream os;
+  os.precision(10);
   os << v;
   return os.str();
 }
@@ -182,6 +186,13 @@ int Reader::Int(const std::string& key, int fallback, Range r) const {
   const auto got = Get(key);
   const YAML::Node n = got ? *got : YAML::Node();
   int v = fallback;
+  double whole = 0;  // a whole number past what an int holds is out of the range, not "no integer"
+  if (got && !ParseScalar(n, &v) && ParseScalar(n, &whole) && std::isfinite(whole) &&
+      whole == std::floor(whole)) {
+    const Range held{std::max(r.lo, double{INT_MIN}), std::min(r.hi, double{INT_MAX}),
+                     r.lo_open && r.lo >= INT_MIN, r.hi_open && r.hi <= INT_MAX};
+    FailAt(key, "must be " + held.Describe() + ", got " + FormatNumber(whole));
+  }
   if (got && !ParseScalar(n, &v)) FailAt(key, "must be an integer, got '" + Shown(n) + "'");
   if (got && !r.Contains(v)) FailAt(key, "must be " + r.Describe() + ", got " + std::to_string(v));
   return v;

@@ -19,6 +19,22 @@
 
 namespace inhand::scenario {
 namespace fs = std::filesystem;
+
+// names become folder and file names (runs/<name>/, video.<camera>.mp4) and MJCF attributes
+bool IsSafeName(const std::string& n) {
+  if (n.empty() || n.size() > 100) return false;
+  if (!std::isalnum(static_cast<unsigned char>(n[0])) && n[0] != '_') return false;
+  for (char c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+      return false;
+  return true;
+}
+
+std::string SafeNameRule() {
+  return "must be 1-100 letters, digits, '_', '-' or '.', starting with a letter, digit or '_' "
+         "(it names files and folders)";
+}
+
 namespace {
 
 constexpr int kMaxIncludeDepth = 8;
@@ -230,22 +246,8 @@ std::string FormatG(double v) {
   return os.str();
 }
 
-// names become folder and file names (runs/<name>/, video.<camera>.mp4) and MJCF attributes
-bool IsSafeName(const std::string& n) {
-  if (n.empty() || n.size() > 100) return false;
-  if (!std::isalnum(static_cast<unsigned char>(n[0])) && n[0] != '_') return false;
-  for (char c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
-      return false;
-  return true;
-}
-
 void CheckName(const Reader& r, const std::string& key, const std::string& name) {
-  if (!IsSafeName(name))
-    r.FailAt(key,
-             "must be 1-100 letters, digits, '_', '-' or '.', starting with a letter, digit "
-             "or '_' (it names files and folders), got '" +
-                 name + "'");
+  if (!IsSafeName(name)) r.FailAt(key, SafeNameRule() + ", got '" + name + "'");
 }
 
 // a file stem made safe for the default name: other characters become '_'
@@ -438,7 +440,9 @@ void VisitScenario(Archive& a, Scenario* s) {
   a.Visit("seed", &seed, Range::Closed(0, 2147483647));
   s->seed = static_cast<uint64_t>(seed);
   a.Visit("duration", &s->duration, Range::OpenClosed(0, 3600));
-  a.Visit("control_rate", &s->control_rate, Range::OpenClosed(0, 10000));
+  // at least 1 Hz: a slower controller would count its period in more physics steps than an int
+  // holds, and run at another rate than the scenario says
+  a.Visit("control_rate", &s->control_rate, Range::Closed(1, 10000));
   a.Map("physics", [&](Archive& p) { VisitPhysics(p, &s->physics); });
   if (a.reading()) {
     CheckControlRate(a.in(), s->control_rate, s->physics.timestep);

@@ -143,6 +143,12 @@ struct Override {
 };
 Override ParseOverride(const std::string& text);  // throws std::invalid_argument
 
+// a name that becomes a folder, a file name or an MJCF attribute (a run's, a camera's, a
+// sweep's): 1-100 of A-Za-z0-9_.- starting with a letter, digit or '_', so that it can neither
+// leave its folder nor end an attribute. SafeNameRule() says so, for a message.
+bool IsSafeName(const std::string& name);
+std::string SafeNameRule();
+
 // loads, merges includes and overrides, validates; throws ScenarioError
 Scenario LoadScenario(const std::string& path, const std::vector<Override>& overrides = {});
 

@@ -12,19 +12,22 @@ d="$src/tests/workbench/data"
 hold="$src/scenarios/paper/hold_sphere.yaml"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 n=0
-# expect SUBSTRING ARGS...: `inhand run ARGS` must exit 2 with SUBSTRING in its message
-expect() {
-  local want="$1"; shift
+# expect_of SUBCOMMAND SUBSTRING ARGS...: `inhand SUBCOMMAND ARGS` must exit 2 with SUBSTRING in
+# its one-line message and write nothing
+expect_of() {
+  local sub="$1" want="$2"; shift 2
   n=$((n + 1))
   touch "$logs/stamp"
   sleep 0.01
-  "$bin" run "$@" --quiet >"$logs/out" 2>"$logs/err"; local rc=$?
-  [ $rc -eq 2 ] || fail "run $*: exit $rc, want 2 ($(cat "$logs/err"))"
-  grep -qF -- "$want" "$logs/err" || fail "run $*: message '$(cat "$logs/err")' lacks '$want'"
-  [ "$(wc -l <"$logs/err")" -eq 1 ] || fail "run $*: more than one line: $(cat "$logs/err")"
+  "$bin" "$sub" "$@" --quiet >"$logs/out" 2>"$logs/err"; local rc=$?
+  [ $rc -eq 2 ] || fail "$sub $*: exit $rc, want 2 ($(cat "$logs/err"))"
+  grep -qF -- "$want" "$logs/err" || fail "$sub $*: message '$(cat "$logs/err")' lacks '$want'"
+  [ "$(wc -l <"$logs/err")" -eq 1 ] || fail "$sub $*: more than one line: $(cat "$logs/err")"
   local new; new="$(find "$tmp" -newer "$logs/stamp" -not -path "$logs*" -print)"
-  [ -z "$new" ] || fail "run $*: wrote $new"
+  [ -z "$new" ] || fail "$sub $*: wrote $new"
 }
+# expect SUBSTRING ARGS...: `inhand run ARGS`
+expect() { expect_of run "$@"; }
 
 # a scenario is a complete, single document
 expect "$d/empty.yaml:1: empty (no keys)" "$d/empty.yaml"
@@ -45,6 +48,11 @@ expect "$d/tiny_timestep.yaml:4: physics.timestep: must be [1e-05, 0.01], got 1e
   "$d/tiny_timestep.yaml"
 expect "$d/long_run.yaml:3: duration: 3600 s at physics.timestep 0.0001 s is 3.6e+07 physics steps" \
   "$d/long_run.yaml"
+# (a control period of 1e303 steps ran at 1000 Hz; 2147483648 was "must be [0, 2.14748e+09]")
+expect "--set control_rate=1e-300: control_rate: must be [1, 10000], got 1e-300" \
+  "$hold" --set control_rate=1e-300
+expect "--set seed=2147483648: seed: must be [0, 2147483647], got 2147483648" \
+  "$hold" --set seed=2147483648
 # every --set error names the override
 expect "--set duration=: duration: empty value" "$hold" --set duration=
 expect "--set cameras[99999999999].fovy=1: cameras[99999999999].fovy: bad list index" \
@@ -69,6 +77,15 @@ expect "--set name=$work/abs: name: must be 1-100 letters" "$hold" --set "name=$
 expect "--set name='': name: must be 1-100 letters" "$hold" --set "name=''"
 expect "$d/camera_injection.yaml:4: cameras[0].name: must be 1-100 letters" \
   "$d/camera_injection.yaml"
+# a sweep file is checked as a scenario file is, and its name (runs/sweeps/<name>) cannot escape
+sw="$tmp/sweeps"; mkdir -p "$sw"
+printf 'scenario: %s\nname: ../../victim\nseeds: [1]\n' "$hold" >"$sw/escape.yaml"
+expect_of sweep "$sw/escape.yaml:2: name: must be 1-100 letters" "$sw/escape.yaml"
+printf 'scenario: %s\nname: dup\nseeds: [1]\nseeds: [2]\n' "$hold" >"$sw/dup.yaml"
+expect_of sweep "$sw/dup.yaml:4: seeds: duplicate key (also at line 3)" "$sw/dup.yaml"
+printf 'scenario: %s\nname: [a]\nseeds: [1]\n' "$hold" >"$sw/list_name.yaml"
+expect_of sweep "$sw/list_name.yaml:2: name: must be a plain value, not a list or mapping" \
+  "$sw/list_name.yaml"
 [ ! -e "$work/victim" ] && [ ! -e "$work/abs" ] && [ ! -e "$work/here/runs" ] ||
   fail "something was written: $(find "$work")"
 echo "bad input: $n cases ok"

@@ -227,6 +227,9 @@ TEST(ScenarioValues, ControlRateMustDivideThePhysicsRate) {
                             "steps), 333.333 Hz (every 3 steps), 250 Hz (every 4 steps)");
   const std::string hold = testing::Source("scenarios/paper/hold_sphere.yaml");
   EXPECT_EQ(testing::LoadWith(hold, {"control_rate=250"}).steps_per_control(), 4);
+  // 1e-300 Hz divides the physics rate into 1e303 steps, more than an int: it ran at 1000 Hz
+  EXPECT_EQ(ErrorOf(hold, {"control_rate=1e-300"}),
+            "--set control_rate=1e-300: control_rate: must be [1, 10000], got 1e-300");
 }
 
 TEST(ScenarioValues, AWorkBudgetRefusesRunsThatWouldTakeForever) {
@@ -243,6 +246,9 @@ TEST(ScenarioValues, AWorkBudgetRefusesRunsThatWouldTakeForever) {
 
 TEST(ScenarioValues, StatedLimitsInsteadOfHiddenCaps) {
   const std::string hold = testing::Source("scenarios/paper/hold_sphere.yaml");
+  // the limit as it is, not rounded to 2.14748e+09 (which reads as less than the value given)
+  EXPECT_EQ(ErrorOf(hold, {"seed=2147483648"}),
+            "--set seed=2147483648: seed: must be [0, 2147483647], got 2147483648");
   EXPECT_EQ(ErrorOf(hold, {"object.disturbances=[{time: 1e308}]"}),
             "--set object.disturbances=[{time: 1e308}]: object.disturbances[0].time: must be "
             "[0, 3600], got 1e+308");
