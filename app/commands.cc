@@ -127,7 +127,8 @@ int CmdRun(const RunArgs& a) {
     return 128 + r.signal;
   }
   if (!r.ok) {
-    log().error("run failed: {}\n  partial trace and manifest kept in {}", r.error, r.out_dir);
+    log().error("run failed: {}\n  what it wrote is kept in {} (its manifest.json lists the files)",
+                r.error, r.out_dir);
     return kExitFailed;
   }
   if (!a.quiet) {

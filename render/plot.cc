@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -348,9 +350,13 @@ std::string RenumberSvgSurfaces(const std::string& svg) {
   return out;
 }
 
+// a write error with the system's reason (a full disk says "No space left on device")
+std::string SystemReason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : ""; }
+
 void Check(cairo_status_t st, const std::string& path) {
   if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path + ": cannot write figure: " + cairo_status_to_string(st));
+    throw std::runtime_error(path + ": cannot write figure: " + cairo_status_to_string(st) +
+                             (st == CAIRO_STATUS_WRITE_ERROR ? SystemReason() : ""));
 }
 
 }  // namespace
@@ -414,7 +420,7 @@ void WriteFigure(const Figure& figure, const std::string& path, Format format, d
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << RenumberSvgSurfaces(svg);
     out.close();
-    if (!out) throw std::runtime_error(path + ": cannot write figure");
+    if (!out) throw std::runtime_error(path + ": cannot write figure" + SystemReason());
   }
 }
 

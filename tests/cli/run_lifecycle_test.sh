@@ -68,6 +68,18 @@ grep -q "int is not a finished run (interrupted by SIGINT at t=" plot_err.txt \
 ls int/figures/*.png >/dev/null 2>&1 || fail "plot drew no figures of the partial trace"
 "$bin" diff int int/trace.partial.csv >/dev/null 2>diff_err.txt || fail "diff of the partial trace with itself"
 grep -q "not a finished run" diff_err.txt || fail "diff must say the run is incomplete: $(cat diff_err.txt)"
+"$bin" render int --camera side --width 96 --height 64 >/dev/null 2>render_err.txt ||
+  fail "render of an interrupted run: $(cat render_err.txt)"
+grep -q "int is not a finished run (interrupted by SIGINT at t=.*render reads the partial trace" \
+  render_err.txt || fail "render must say the run is incomplete: $(cat render_err.txt)"
+if command -v xvfb-run >/dev/null; then
+  xvfb-run -a "$bin" view int --script "step 2; quit" --width 160 --height 120 >/dev/null \
+    2>view_err.txt || fail "view of an interrupted run: $(cat view_err.txt)"
+  grep -q "int is not a finished run (interrupted by SIGINT at t=.*view reads the partial trace" \
+    view_err.txt || fail "view must say the run is incomplete: $(cat view_err.txt)"
+else
+  echo "note: no xvfb-run, view of the interrupted run was not checked"
+fi
 
 # --- SIGTERM: exit 143, interrupted
 "$bin" run "$scn" --out term --quiet --set outputs.figures=false 2>/dev/null &

@@ -70,6 +70,26 @@ expect "$d/empty.yaml:1:" "$d/empty.yaml"
 end=$(date +%s.%N)
 awk -v a="$start" -v b="$base_start" -v c="$end" 'BEGIN { exit !((b - a) - (c - b) < 0.5) }' ||
   fail "the alias file took $(awk -v a="$start" -v b="$base_start" 'BEGIN{print b-a}') s"
+# ... and within 50 MB: the least address space (ulimit -v, to 1 MB) in which `validate` gives an
+# empty file's refusal, then the alias file with 50 MB more (it took 3.4 GB, then bad_alloc).
+# Not under ASan, which reserves terabytes of shadow memory.
+refuses() {  # refuses KB FILE SUBSTRING: under `ulimit -v KB`, exit 2 with SUBSTRING
+  { (ulimit -v "$1" && exec "$bin" validate "$2" >/dev/null 2>"$logs/lim"); } 2>/dev/null
+  [ $? -eq 2 ] && grep -qF -- "$3" "$logs/lim"
+}
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  echo "note: an ASan build: the alias file's memory bound is checked without ASan only"
+else
+  lo=0; hi=$((16 * 1024 * 1024))
+  refuses $hi "$d/empty.yaml" "empty (no keys)" || fail "validate of empty.yaml under 16 GB"
+  while [ $((hi - lo)) -gt 1024 ]; do
+    mid=$(((lo + hi) / 2))
+    if refuses $mid "$d/empty.yaml" "empty (no keys)"; then hi=$mid; else lo=$mid; fi
+  done
+  refuses $((hi + 50 * 1024)) "$d/aliases.yaml" "aliases expand to more than 100000 nodes" ||
+    fail "the alias file is not refused within 50 MB more than an empty file needs ($hi KB): $(cat "$logs/lim")"
+  n=$((n + 1))
+fi
 # names that cannot escape: nothing appears outside the run folder (or anywhere)
 expect "$d/name_escape.yaml:2: name: must be 1-100 letters" "$d/name_escape.yaml"
 expect "--set name=../victim: name: must be 1-100 letters" "$hold" --set name=../victim
