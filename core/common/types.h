@@ -76,6 +76,9 @@ struct PoseEstimate {
   bool valid = false;
   double stamp = 0.0;  // time the image was taken [s]
   Pose pose = Pose::Identity();
+  // the accuracy the vision system states (standard deviation per palm axis; zero: exact)
+  Vec3 position_sigma = Vec3::Zero();     // [m]
+  Vec3 orientation_sigma = Vec3::Zero();  // [rad], of the rotation vector
 };
 
 // everything the controller may know about the world at one control tick

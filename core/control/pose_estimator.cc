@@ -20,6 +20,7 @@ void PoseEstimator::Reset() {
   valid_ = false;
   stamp_ = 0.0;
   tracking_ = 0;
+  variance_.setZero();
   anchored_.fill(false);
 }
 
@@ -86,13 +87,32 @@ bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kN
   if (fresh) {
     if (!valid_) {
       pose_ = vision.pose;
+      variance_ = vision.orientation_sigma.cwiseProduct(vision.orientation_sigma);
     } else {
       const double dt = vision.stamp - stamp_;
       const double ap = Gain(dt, config_.position_time);
       const double ar = Gain(dt, config_.orientation_time);
-      const Quat q = Quat(pose_.linear()).slerp(ar, Quat(vision.pose.linear())).normalized();
       pose_.translation() += ap * (vision.pose.translation() - pose_.translation());
-      pose_.linear() = q.toRotationMatrix();
+      if (vision.orientation_sigma.isZero()) {
+        const Quat q = Quat(pose_.linear()).slerp(ar, Quat(vision.pose.linear())).normalized();
+        pose_.linear() = q.toRotationMatrix();
+      } else {
+        // per-axis Kalman gain on the rotation vector from the estimate to vision (palm axes)
+        const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
+        const Vec3 e = err.angle() * err.axis();
+        const double d2 = config_.orientation_drift * config_.orientation_drift;
+        Vec3 step;
+        for (int k = 0; k < 3; ++k) {
+          const double prior = variance_[k] + d2 * std::max(0.0, dt);
+          const double s2 = vision.orientation_sigma[k] * vision.orientation_sigma[k];
+          const double gain = prior / (prior + s2);
+          variance_[k] = (1 - gain) * prior;
+          step[k] = ar * gain * e[k];
+        }
+        if (step.norm() > 0)
+          pose_.linear() =
+              Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
+      }
     }
     valid_ = true;
     stamp_ = vision.stamp;

@@ -8,7 +8,15 @@
 // Kabsch, with three or more contacts; the translation alone with two). Rolling and sliding
 // break the assumption slowly; vision corrects that: at each new vision frame the estimate is
 // pulled towards the vision pose by 1 - exp(-Δt/τ) (τ for position and orientation separately)
-// and the contacts are anchored again there. With fewer than two anchored contacts (before the
+// and the contacts are anchored again there.
+//
+// Orientation noise: vision states its accuracy per palm axis (PoseEstimate::orientation_sigma,
+// σ_k). The contact-carried orientation drifts (rolling contacts are not material points) like
+// a random walk of rate `orientation_drift` (d); per axis k a scalar Kalman filter keeps the
+// variance P_k of the estimate: at a vision frame after Δt, P⁻ = P + d² Δt, K_k = P⁻ / (P⁻ + σ_k²),
+// P = (1 - K_k) P⁻, and the pull towards vision on that axis is K_k times the τ pull above. An
+// exact vision (σ = 0) gives K = 1: the pull is the τ pull alone, as without a noise model; a
+// noisy one only corrects the contacts' drift. With fewer than two anchored contacts (before the
 // grasp) or with `tactile` off the estimate is that low-passed vision pose alone.
 //
 // inputs: vision PoseEstimate (stamped), grip contact points (palm frame) by finger.
@@ -30,6 +38,7 @@ struct PoseEstimatorConfig {
   // and the translation from this many (1: a single contact left, e.g. the thumb under a
   // falling object, still moves the estimate)
   int min_translation_contacts = 2;
+  double orientation_drift = 0.03;  // d: drift rate of the contact-carried orientation [rad/√s]
 };
 
 class PoseEstimator {
@@ -61,6 +70,7 @@ class PoseEstimator {
   bool valid_ = false;
   double stamp_ = 0.0;
   int tracking_ = 0;
+  Vec3 variance_ = Vec3::Zero();            // P per palm axis [rad²]
   std::array<Vec3, kNumFingers> anchor_{};  // contact points in the object frame
   std::array<bool, kNumFingers> anchored_{};
 };

@@ -213,6 +213,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     e.Visit("tactile", &l.estimator.tactile);
     e.Visit("position_time", &l.estimator.position_time, Range::Closed(0, 60));
     e.Visit("orientation_time", &l.estimator.orientation_time, Range::Closed(0, 60));
+    e.Visit("orientation_drift", &l.estimator.orientation_drift, Range::Closed(0, 100));
     e.Visit("min_translation_contacts", &l.estimator.min_translation_contacts, Range::Closed(1, 4));
     e.Visit("min_rotation_contacts", &l.estimator.min_rotation_contacts, Range::Closed(2, 4));
   });

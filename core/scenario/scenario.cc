@@ -350,7 +350,8 @@ void VisitHand(Archive& a, HandSpec* h) {
 }
 
 void VisitObject(Archive& a, ObjectSpec* o) {
-  a.Choice("shape", &o->shape, {"sphere", "cylinder", "ellipsoid", "capsule", "box"});
+  a.Choice("shape", &o->shape,
+           {"sphere", "cylinder", "ellipsoid", "capsule", "box", "rounded_box"});
   const Range len = Range::OpenClosed(0, 0.5);
   if (o->shape == "sphere") {
     a.Visit("radius", &o->radius, len);
@@ -361,6 +362,11 @@ void VisitObject(Archive& a, ObjectSpec* o) {
     a.Visit("semi_axes", &o->semi_axes, len);
   } else {
     a.Visit("size", &o->box_size, len);
+  }
+  if (o->shape == "rounded_box") {
+    a.Visit("edge_radius", &o->edge_radius, len);
+    if (o->edge_radius >= o->box_size.minCoeff() / 2)
+      a.FailAt("edge_radius", "must be less than half the smallest side");
   }
   a.Visit("mass", &o->mass, Range::OpenClosed(0, 10));
   a.Visit("friction", &o->friction, Range::Closed(0, 10));
@@ -384,10 +390,23 @@ void VisitObject(Archive& a, ObjectSpec* o) {
   });
 }
 
+// a per-axis value written as a scalar (the same on every palm axis) or as [x, y, z]
+void VisitPerAxis(Archive& a, const std::string& key, Vec3* v, Range r) {
+  const bool list = a.reading() ? a.Has(key) && a.in().node()[key].IsSequence()
+                                : !(v->array() == v->x()).all();
+  if (list) {
+    a.Visit(key, v, r);
+    return;
+  }
+  double s = v->x();
+  a.Visit(key, &s, r);
+  *v = Vec3::Constant(s);
+}
+
 void VisitNoise(Archive& a, NoiseSpec* n) {
   a.Map("vision", [&](Archive& v) {
-    v.Visit("position_sigma", &n->vision_position_sigma, Range::Closed(0, 0.1));
-    v.Visit("orientation_sigma", &n->vision_orientation_sigma, Range::Closed(0, 1));
+    VisitPerAxis(v, "position_sigma", &n->vision_position_sigma, Range::Closed(0, 0.1));
+    VisitPerAxis(v, "orientation_sigma", &n->vision_orientation_sigma, Range::Closed(0, 1));
     v.Visit("rate", &n->vision_rate, Range::OpenClosed(0, 10000));
   });
   a.Map("tactile", [&](Archive& t) {

@@ -65,12 +65,13 @@ struct DisturbanceSpec {
 };
 
 struct ObjectSpec {
-  std::string shape = "sphere";  // sphere, cylinder, ellipsoid, capsule, box
+  std::string shape = "sphere";  // sphere, cylinder, ellipsoid, capsule, box, rounded_box
   // the dimensions of the shape (each shape reads only its own)
   double radius = 0.025;               // sphere, cylinder, capsule [m]
   double height = 0.09;                // cylinder, capsule: full length [m]
   Vec3 semi_axes{0.03, 0.025, 0.022};  // ellipsoid [m]
-  Vec3 box_size{0.04, 0.04, 0.04};     // box: full edge lengths [m] (key `size`)
+  Vec3 box_size{0.04, 0.04, 0.04};     // box, rounded_box: full edge lengths [m] (key `size`)
+  double edge_radius = 0.006;          // rounded_box: radius of its edges and corners [m]
   double mass = 0.05;                  // [kg]
   Vec3 friction{1.0, 0.005, 0.0001};   // sliding, torsional, rolling
   double timeconst = 0.004;            // contact time constant of the object's surface [s]
@@ -80,17 +81,19 @@ struct ObjectSpec {
   std::vector<DisturbanceSpec> disturbances;
 
   // MuJoCo's size triple: sphere (r), cylinder/capsule (r, half length), ellipsoid
-  // (semi-axes), box (half extents)
+  // (semi-axes), box and rounded_box (half extents)
   Vec3 size() const;
 };
 
 struct NoiseSpec {
-  double vision_position_sigma = 0.0;     // [m]
-  double vision_orientation_sigma = 0.0;  // [rad], about a random axis
-  double vision_rate = 30.0;              // [Hz]
-  double tactile_point_sigma = 0.0;       // [m]
-  double tactile_force_sigma = 0.0;       // [N]
-  double joint_sigma = 0.0;               // [rad]
+  // per palm axis (a scalar in the file: the same on every axis); the orientation noise is a
+  // rotation vector with these sigmas
+  Vec3 vision_position_sigma = Vec3::Zero();     // [m]
+  Vec3 vision_orientation_sigma = Vec3::Zero();  // [rad]
+  double vision_rate = 30.0;                     // [Hz]
+  double tactile_point_sigma = 0.0;              // [m]
+  double tactile_force_sigma = 0.0;              // [N]
+  double joint_sigma = 0.0;                      // [rad]
 };
 
 struct CameraSpec {

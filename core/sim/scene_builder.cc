@@ -146,6 +146,29 @@ std::string XyAxes(const Vec3& pos, const Vec3& lookat) {
   return os.str();
 }
 
+// a box with rounded edges and corners (the sphere-swept box of half extents size, radius
+// edge_radius): MuJoCo collides a mesh by its convex hull, so points on the eight corner
+// spheres are enough; the hull's flat faces and cylindrical edges come from them
+void EmitRoundedBoxMesh(Xml& x, const scenario::ObjectSpec& o) {
+  const double r = o.edge_radius;
+  const Vec3 core = o.size() - Vec3::Constant(r);
+  constexpr int kLat = 4, kLon = 8;  // per corner octant
+  auto& l = x.Line() << "  <mesh name=\"" << SceneNames::kObjectGeom << "\" vertex=\"";
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 sign((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+    for (int i = 0; i <= kLat; ++i) {
+      const double polar = 0.5 * M_PI * i / kLat;  // from the z pole to the equator
+      for (int j = 0; j <= (i == 0 ? 0 : kLon); ++j) {
+        const double az = 0.5 * M_PI * j / kLon;
+        const Vec3 n(std::sin(polar) * std::cos(az), std::sin(polar) * std::sin(az),
+                     std::cos(polar));
+        l << V(sign.cwiseProduct(core + r * n)) << " ";
+      }
+    }
+  }
+  l << "\"/>\n";
+}
+
 void EmitObject(Xml& x, const scenario::ObjectSpec& o) {
   const Quat q = Eigen::AngleAxisd(o.rpy.z(), Vec3::UnitZ()) *
                  Eigen::AngleAxisd(o.rpy.y(), Vec3::UnitY()) *
@@ -155,8 +178,11 @@ void EmitObject(Xml& x, const scenario::ObjectSpec& o) {
   ++x.depth;
   x.Line() << "<freejoint name=\"object\"/>\n";
   auto& l = x.Line() << "<geom name=\"" << SceneNames::kObjectGeom << "\" class=\"object\" type=\""
-                     << Esc(o.shape) << "\" material=\"object\" size=\"";
-  if (o.shape == "sphere") {
+                     << (o.shape == "rounded_box" ? "mesh" : Esc(o.shape))
+                     << "\" material=\"object\" size=\"";
+  if (o.shape == "rounded_box") {
+    l << V(o.size()) << "\" mesh=\"" << SceneNames::kObjectGeom;
+  } else if (o.shape == "sphere") {
     l << o.size().x();
   } else if (o.shape == "cylinder" || o.shape == "capsule") {
     l << o.size().x() << " " << o.size().y();
@@ -232,6 +258,7 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
       << "  <texture name=\"object\" type=\"cube\" builtin=\"checker\" rgb1=\"0.95 0.93 0.85\" "
          "rgb2=\"0.1 0.14 0.4\" width=\"64\" height=\"64\"/>\n";
   x.Line() << "  <material name=\"object\" texture=\"object\" texuniform=\"false\"/>\n";
+  if (s.object.shape == "rounded_box") EmitRoundedBoxMesh(x, s.object);
   x.Line() << "</asset>\n";
   x.Line() << "<worldbody>\n";
   ++x.depth;

@@ -233,8 +233,12 @@ SensorFrame World::Sense(const GroundTruth& g) {
     vision_.stamp = g.t;
     vision_.pose = g.object;
     vision_.pose.translation() +=
-        n.vision_position_sigma * Vec3(normal_(rng_), normal_(rng_), normal_(rng_));
-    const Vec3 rv = n.vision_orientation_sigma * Vec3(normal_(rng_), normal_(rng_), normal_(rng_));
+        n.vision_position_sigma.cwiseProduct(Vec3(normal_(rng_), normal_(rng_), normal_(rng_)));
+    const Vec3 rv =
+        n.vision_orientation_sigma.cwiseProduct(Vec3(normal_(rng_), normal_(rng_), normal_(rng_)));
+    // the vision system states its accuracy (a calibrated sensor's covariance)
+    vision_.position_sigma = n.vision_position_sigma;
+    vision_.orientation_sigma = n.vision_orientation_sigma;
     if (rv.norm() > 0)
       vision_.pose.linear() =
           Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix() * g.object.linear();

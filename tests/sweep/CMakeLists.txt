@@ -21,3 +21,8 @@ add_test(NAME sweep_bench
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_sweep.sh ${sweep_args} --min-ratio 1.8)
 set_tests_properties(sweep_bench PROPERTIES LABELS "long;bench;sweep" TIMEOUT 1800
   RUN_SERIAL TRUE)
+
+# the object matrix of issue 9, every row asserted (a few minutes; label long)
+add_test(NAME object_matrix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
+set_tests_properties(object_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE)

@@ -106,7 +106,7 @@ TEST(ScenarioOverrides, SetChangesValuesAndTheResolvedScenarioHasThem) {
   const auto s = testing::LoadWith(testing::Data("include_child.yaml"),
                                    {"object.mass=0.08", "noise.vision.position_sigma=0.005"});
   EXPECT_DOUBLE_EQ(s.object.mass, 0.08);
-  EXPECT_DOUBLE_EQ(s.noise.vision_position_sigma, 0.005);
+  EXPECT_DOUBLE_EQ(s.noise.vision_position_sigma.x(), 0.005);
   const std::string resolved = s.ResolvedYaml();
   EXPECT_THAT(resolved, HasSubstr("mass: 0.08"));
   EXPECT_THAT(resolved, HasSubstr("position_sigma: 0.005"));

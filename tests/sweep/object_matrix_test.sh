@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The object matrix of issue 9 (label `long`): runs scenarios/sweeps/local_object_matrix.yaml
+# and asserts every row from its summary.csv (ground truth): outcome ok; orientation RMS
+# <= 0.02 rad noise-free, <= 0.03 rad with vision noise; final error <= 0.01 rad noise-free;
+# the worst finger's grip-force RMS error <= 20 % of its desired force. Prints every row.
+#   tests/sweep/object_matrix_test.sh path/to/inhand SOURCE_DIR [-j N]
+set -euo pipefail
+bin="$1"
+root="$2"
+shift 2
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+"$bin" sweep "$root/scenarios/sweeps/local_object_matrix.yaml" -q --out "$tmp/m" -j 2 "$@" \
+  >/dev/null || true  # a dropped case exits 1: the rows below say which
+csv="$tmp/m/summary.csv"
+[ -f "$csv" ] || { echo "the sweep wrote no summary.csv" >&2; exit 1; }
+awk -F, '
+  NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  function num(name) { v = $col[name]; return (v == "" || v == "null") ? "" : v + 0 }
+  {
+    noisy = col["noise"] && $col["noise"] != ""
+    rms = num("orientation.rms_error_rad"); fin = num("orientation.final_error_rad")
+    grip = num("fingers.worst.grip_force_rms_error_rel")
+    why = ""
+    if ($col["outcome.status"] != "ok") why = why " " $col["outcome.status"]
+    if (rms == "" || rms > (noisy ? 0.03 : 0.02)) why = why " rms"
+    if (!noisy && (fin == "" || fin > 0.01)) why = why " final"
+    if (grip == "" || grip > 0.2) why = why " grip"
+    printf "%-34s %s  rms %s final %s grip %s\n", $1, why == "" ? "ok" : "FAIL:" why, rms, fin,
+           grip
+    failed += why != ""
+  }
+  END { printf "%d of %d rows fail\n", failed, NR - 1; exit failed > 0 }
+' "$csv"
