@@ -8,8 +8,8 @@
 # <= 0.01 rad noise-free, worst finger's grip-force RMS error <= 20 % of desired.
 #   ./inhand sweep scenarios/sweeps/local_object_matrix.yaml
 # Friction: MuJoCo takes the larger of the two geoms' coefficients, so the friction axis sets
-# the pads' (hand.friction) and the object's to the same value; the finger links keep 1.0 (no
-# scenario key reaches them yet), which matters only where a link touches the object.
+# the pads' (hand.friction), the finger links' (hand.link_friction) and the object's to the same
+# value: every contact the object can make has that coefficient.
 # Shapes keep about the sphere's extent along the grasp (the fingers find the surface): the
 # object's centre stays where the human holds it.
 scenario: ../paper/fig8_object.yaml
@@ -25,6 +25,7 @@ grids:
   - object.mass: [0.02, 0.05, 0.1, 0.15, 0.2, 0.25]
   - friction:
       hand.friction: [0.5, 0.7, 1.0, 1.2]
+      hand.link_friction: [0.5, 0.7, 1.0, 1.2]
       object.friction[0]: [0.5, 0.7, 1.0, 1.2]
   - shape:
       label: [ellipsoid]
@@ -55,4 +56,5 @@ grids:
       object.radius: [0.03]
       object.mass: [0.1]
       hand.friction: [0.7]
+      hand.link_friction: [0.7]
       object.friction[0]: [0.7]
