@@ -392,8 +392,8 @@ void VisitObject(Archive& a, ObjectSpec* o) {
 
 // a per-axis value written as a scalar (the same on every palm axis) or as [x, y, z]
 void VisitPerAxis(Archive& a, const std::string& key, Vec3* v, Range r) {
-  const bool list = a.reading() ? a.Has(key) && a.in().node()[key].IsSequence()
-                                : !(v->array() == v->x()).all();
+  const bool list =
+      a.reading() ? a.Has(key) && a.in().node()[key].IsSequence() : !(v->array() == v->x()).all();
   if (list) {
     a.Visit(key, v, r);
     return;
