@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -111,6 +112,28 @@ TEST(ScenarioOverrides, SetChangesValuesAndTheResolvedScenarioHasThem) {
   EXPECT_THAT(resolved, HasSubstr("mass: 0.08"));
   EXPECT_THAT(resolved, HasSubstr("position_sigma: 0.005"));
   EXPECT_THAT(resolved, HasSubstr("timestep: 0.001"));  // defaults are written out too
+}
+
+TEST(ScenarioOverrides, VisionNoiseIsOneSigmaOrOnePerPalmAxis) {
+  const auto s = testing::LoadWith(
+      testing::Data("include_child.yaml"),
+      {"noise.vision.position_sigma=[0.005, 0.002, 0.001]", "noise.vision.orientation_sigma=0.05"});
+  EXPECT_EQ(s.noise.vision_position_sigma, Vec3(0.005, 0.002, 0.001));
+  EXPECT_EQ(s.noise.vision_orientation_sigma, Vec3::Constant(0.05));
+  // written back as read: a list where the axes differ, a scalar where they agree
+  const auto resolved = YAML::Load(s.ResolvedYaml())["noise"]["vision"];
+  EXPECT_TRUE(resolved["position_sigma"].IsSequence());
+  EXPECT_DOUBLE_EQ(resolved["orientation_sigma"].as<double>(), 0.05);
+  EXPECT_THAT(ErrorOf(testing::Data("include_child.yaml"),
+                      {"noise.vision.orientation_sigma=[0.05, -1, 0]"}),
+              HasSubstr("noise.vision.orientation_sigma"));
+}
+
+TEST(ScenarioValidation, RoundedBoxEdgesMustFitTheBox) {
+  const std::string f = testing::Data("include_child.yaml");
+  EXPECT_THAT(ErrorOf(f, {"object.shape=rounded_box", "object.size=[0.04, 0.05, 0.06]",
+                          "object.edge_radius=0.02"}),
+              HasSubstr("object.edge_radius: must be less than half the smallest side"));
 }
 
 TEST(ScenarioOverrides, ResolvedScenarioLoadsBackToTheSameValues) {
