@@ -278,7 +278,8 @@ std::string Fig10RoleSwitching(const TraceTable& t, Figure* fig, const FigureOpt
     ax.legend = axes.empty();
     axes.push_back(std::move(ax));
   }
-  *fig = Stacked("Fig. 10: role switching, regrasp states S1..S5 shaded", std::move(axes), 150.0);
+  // rows tall enough for ticks every 0.5 N beside the 0.1 N level
+  *fig = Stacked("Fig. 10: role switching, regrasp states S1..S5 shaded", std::move(axes), 190.0);
   return "";
 }
 
@@ -301,11 +302,13 @@ std::string ContactForces(const TraceTable& t, Figure* fig, const FigureOptions&
   return "";
 }
 
-std::string ObjectPose(const TraceTable& t, Figure* fig, const FigureOptions&) {
+// the rotation in rad like Fig. 8a and the scenarios (degrees as FigureOptions::degrees asks)
+std::string ObjectPose(const TraceTable& t, Figure* fig, const FigureOptions& o) {
   std::vector<Axes> axes;
   for (const auto& [group, ylabel, scale] :
        {std::tuple{tc::Col::kObjPos, "position [mm]", 1e3},
-        std::tuple{tc::Col::kCumRot, "cumulative rotation [deg]", kRadToDeg}}) {
+        o.degrees ? std::tuple{tc::Col::kCumRot, "cumulative rotation [deg]", kRadToDeg}
+                  : std::tuple{tc::Col::kCumRot, "cumulative rotation [rad]", 1.0}}) {
     Axes ax;
     ax.xlabel = kTimeLabel;
     ax.ylabel = ylabel;

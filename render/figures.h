@@ -15,7 +15,7 @@ struct FigureOptions {
   bool png = true, svg = true, pdf = true;
   double png_scale = 2.0;    // PNG pixels per pt
   std::string title_suffix;  // appended to every figure title after " — ", e.g. the scenario
-  bool degrees = false;      // Fig. 8a in degrees instead of the paper's radians
+  bool degrees = false;      // rotations (Fig. 8a, object_pose) in degrees, not the paper's rad
 };
 
 struct NamedFigure {

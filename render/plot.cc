@@ -169,13 +169,20 @@ void DrawAxes(cairo_t* cr, const Axes& axes, const Rect& cell, double legend_w) 
     DrawText(cr, FormatTick(t, xt.size() > 1 ? xt[1] - xt[0] : 1.0), px(t), plot.y + plot.h + 4,
              0.5, 0.0);
   }
+  // a regular tick's label gives way to an extra level's label it would overlap (0 beside 0.1 N)
+  const auto crowded = [&](double t) {
+    return std::any_of(axes.extra_yticks.begin(), axes.extra_yticks.end(), [&](double e) {
+      return e >= y0 && e <= y1 && std::abs(py(e) - py(t)) < 1.2 * kSmallFontSize;
+    });
+  };
   for (double t : yt) {
     cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
     cairo_move_to(cr, plot.x, py(t));
     cairo_line_to(cr, plot.x + plot.w, py(t));
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    DrawText(cr, FormatTick(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0), plot.x - 4, py(t), 1.0, 0.5);
+    if (!crowded(t))
+      DrawText(cr, FormatTick(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0), plot.x - 4, py(t), 1.0, 0.5);
   }
 
   // extra levels: a dotted line and a label in the tick column
