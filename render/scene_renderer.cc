@@ -295,10 +295,25 @@ void SceneRenderer::DrawOnTop(const Overlay& overlay, const mjrRect& vp) {
   glPopMatrix();
   glPopAttrib();
 
+  // the HUD's box at the top left (mjr_overlay: the longest line, a line height per line, and
+  // margins, here taken generously): a label that would land under it goes just below it
+  double hud_w = 0, hud_h = 0;
+  if (!overlay.hud.empty()) {
+    for (const std::string& line : overlay.hud) {
+      double w = 0;
+      for (unsigned char c : line) w += c < 127 ? context_.charWidth[c] : 0;
+      hud_w = std::max(hud_w, w);
+    }
+    hud_w += 2.0 * context_.charHeight;
+    hud_h = (overlay.hud.size() + 0.8) * context_.charHeight;
+  }
   // labels: white with a shadow, a little up and right of the point
   for (const OverlayLabel& l : overlay.labels) {
     double x, y;
     if (!Project(l.position, vp, &x, &y)) continue;
+    const double top = vp.bottom + vp.height;
+    if (x - vp.left < hud_w && y > top - hud_h - context_.charHeight)
+      y = top - hud_h - context_.charHeight;
     mjr_text(mjFONT_SHADOW, l.text.c_str(), &context_, static_cast<float>((x - vp.left) / vp.width),
              static_cast<float>((y - vp.bottom) / vp.height), 1.f, 1.f, 1.f);
   }
