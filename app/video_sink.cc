@@ -15,6 +15,7 @@
 
 #include "core/sim/scene_builder.h"
 #include "core/task/phases.h"
+#include "core/trace/metrics.h"
 #include "render/gl_context.h"
 #include "render/storyboard.h"
 #include "render/video_writer.h"
@@ -88,9 +89,6 @@ Overlay BaseOverlay(const mjModel* m, const mjData* d, const scenario::OutputSpe
 // a code column's value (the trace keeps codes as numbers)
 int TraceCode(double v) { return static_cast<int>(std::lround(v)); }
 
-// the storyboard takes a tile where this changes: phase, regrasp state, the human's hold
-int StoryKeyOf(int phase, int state, int holding) { return phase * 100 + state * 2 + holding; }
-
 StoryboardTile Tile(const Frame& f, const std::string& caption) {
   // nearest-neighbour downscale to the tile size
   StoryboardTile t{kStoryWidth, kStoryHeight, {}, caption};
@@ -140,12 +138,13 @@ class LiveVideo final : public FrameSink {
     if (out_.overlays)
       job.overlay = LiveOverlay(model_, f.world.data(), out_, f.command, f.truth,
                                 HudLines(f.truth.t, f.hud, f.command));
-    // a storyboard tile where the phase, the regrasp state or the human's hold changes
-    const int key = StoryKeyOf(f.command.task_phase, f.command.task_state, f.truth.human_holding);
-    if (out_.storyboard && key != story_key_) {
-      story_key_ = key;
-      job.story = StoryCaption(f.truth.t, f.command.task_phase, f.command.task_state,
-                               f.truth.human_holding);
+    // a storyboard tile where the phase, the regrasp state, the human's hold or the drop changes
+    const StoryMoment m{f.command.task_phase, f.command.task_state, f.truth.human_holding,
+                        f.dropped};
+    if (out_.storyboard && (!story_started_ || !(m == story_moment_))) {
+      story_started_ = true;
+      story_moment_ = m;
+      job.story = StoryCaption(f.truth.t, m);
     }
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait(lock, [&] { return !free_.empty() || !error_.empty(); });
@@ -241,7 +240,8 @@ class LiveVideo final : public FrameSink {
   const mjModel* model_;
   scenario::OutputSpec out_;
   std::string out_dir_, name_, video_path_;
-  int story_key_ = -1;
+  StoryMoment story_moment_;
+  bool story_started_ = false;
   std::vector<StoryboardTile> story_;  // render thread only until it is joined
 
   std::mutex mu_;
@@ -307,16 +307,24 @@ std::unique_ptr<FrameSink> MakeVideoSink(const sim::World& world, const scenario
   return std::make_unique<LiveVideo>(world, s, out_dir);
 }
 
-std::string StoryCaption(double t, int phase, int state, bool holding) {
-  char buf[128];
-  std::snprintf(buf, sizeof(buf), "t = %.2f s%s\n%s%s", t, holding ? "  (human holds)" : "",
-                std::string(PhaseName(phase)).c_str(),
-                state > 0 ? ("  S" + std::to_string(state)).c_str() : "");
+std::string StoryCaption(double t, const StoryMoment& m) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "t = %.2f s%s%s\n%s%s", t, m.holding ? "  (human holds)" : "",
+                m.dropped ? "  DROPPED" : "", std::string(PhaseName(m.phase)).c_str(),
+                m.state > 0 ? ("  S" + std::to_string(m.state)).c_str() : "");
   return buf;
 }
 
 TraceReplay::TraceReplay(const TraceTable& trace, std::vector<std::string> task_names)
-    : trace_(trace), reader_(trace), task_names_(std::move(task_names)) {
+    : trace_(trace), reader_(trace), task_names_(std::move(task_names)), drop_row_(trace.rows()) {
+  // where the metrics call the object dropped, row by row as the run loop feeds them
+  MetricsAccumulator metrics(trace.names());
+  std::vector<double> row(trace.names().size());
+  for (size_t i = 0; i < trace.rows() && drop_row_ == trace.rows(); ++i) {
+    for (size_t k = 0; k < row.size(); ++k) row[k] = trace.Column(k)[i];
+    metrics.Add(row);
+    if (metrics.dropped()) drop_row_ = i;
+  }
   reader_.Require(trace::Col::kQ);
   reader_.Require(trace::Col::kObjPos);
   reader_.Require(trace::Col::kObjQuat);
@@ -375,9 +383,9 @@ Overlay TraceReplay::OverlayAt(size_t i, const sim::World& world,
   return o;
 }
 
-int TraceReplay::StoryKey(size_t i) const {
+StoryMoment TraceReplay::Moment(size_t i) const {
   const trace::TraceRecord r = reader_.At(i);
-  return StoryKeyOf(TraceCode(r.phase), TraceCode(r.state), TraceCode(r.holding));
+  return {TraceCode(r.phase), TraceCode(r.state), TraceCode(r.holding) != 0, i >= drop_row_};
 }
 
 std::vector<std::string> TraceReplay::Hud(size_t i) const {
@@ -459,16 +467,15 @@ int RenderRun(const RenderArgs& a) {
   FrameClock clock(s.outputs.fps);
   Frame frame;
   std::vector<StoryboardTile> story;
-  int story_key = -1;
+  StoryMoment moment;
   for (size_t i = 0; i < replay.rows(); ++i) {
     if (!clock.Due(replay.time()[i])) continue;
     replay.Apply(i, &world);
     const Overlay o = s.outputs.overlays ? replay.OverlayAt(i, world, s.outputs) : Overlay{};
     renderer.Render(world.data(), o, &frame);
-    if (const int key = replay.StoryKey(i); key != story_key) {
-      story_key = key;
-      story.push_back(
-          Tile(frame, StoryCaption(replay.time()[i], key / 100, (key % 100) / 2, key % 2)));
+    if (const StoryMoment m = replay.Moment(i); story.empty() || !(m == moment)) {
+      moment = m;
+      story.push_back(Tile(frame, StoryCaption(replay.time()[i], m)));
     }
     writer.Push(frame);
   }

@@ -41,6 +41,14 @@ std::vector<std::string> HudLines(double t, const std::string& status,
 std::vector<std::string> HudLines(double t, const std::string& status,
                                   const ControlCommand& command);
 
+// what the storyboard takes a tile at when it changes: the phase, the regrasp state, the
+// human's hold, and the drop (the metrics' `dropped`: MetricsAccumulator)
+struct StoryMoment {
+  int phase = 0, state = 0;
+  bool holding = false, dropped = false;
+  bool operator==(const StoryMoment&) const = default;
+};
+
 // the names of the scenario's tasks, in order (`task/motion_id` - 1 indexes them)
 std::vector<std::string> TaskNames(const scenario::Scenario& s);
 
@@ -64,17 +72,18 @@ class TraceReplay {
   std::vector<std::string> Hud(size_t row) const;
   // the true object pose of the row
   Pose ObjectPose(size_t row) const;
-  // phase * 100 + state * 2 + holding: its changes make storyboard tiles
-  int StoryKey(size_t row) const;
+  // the row's storyboard moment: its changes make tiles
+  StoryMoment Moment(size_t row) const;
 
  private:
   const TraceTable& trace_;
   trace::RecordReader reader_;
   std::vector<std::string> task_names_;
+  size_t drop_row_;  // the first row the metrics call dropped; rows() if none
 };
 
-// storyboard caption of a moment: time, phase and regrasp state
-std::string StoryCaption(double t, int phase, int state, bool holding);
+// storyboard caption of a moment at time t: time, phase, regrasp state, hand-over, drop
+std::string StoryCaption(double t, const StoryMoment& m);
 
 // `inhand render RUN_DIR`: returns the exit code
 int RenderRun(const RenderArgs& args);

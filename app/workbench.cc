@@ -115,6 +115,7 @@ class RunOutputs {
   void Frame(FrameContext f, const Controller& controller) {
     if (!video_ || f.truth.t + 1e-9 < next_frame_) return;
     f.hud = controller.Describe();
+    f.dropped = metrics_->dropped();
     video_->OnFrame(f);
     next_frame_ += 1.0 / s_.outputs.fps;
   }

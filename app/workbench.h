@@ -26,7 +26,8 @@ struct FrameContext {
   const sim::GroundTruth& truth;
   const SensorFrame& sensed;
   const ControlCommand& command;
-  std::string hud;  // what the controller says it does (Controller::Describe)
+  std::string hud;       // what the controller says it does (Controller::Describe)
+  bool dropped = false;  // the metrics call the object dropped (MetricsAccumulator::dropped)
 };
 
 class FrameSink {

@@ -124,6 +124,33 @@ TEST(TraceReplayHud, ShowsTimePhaseTaskStateAndAction) {
   EXPECT_NE(hud[1].find("R explore/"), std::string::npos) << hud[1];
 }
 
+// the storyboard's moments: a tile where the phase, state, hand-over or the drop changes; the
+// drop where the metrics call it (the centre 3 cm below its height at the release)
+TEST(TraceReplayStory, MomentsMarkTheDrop) {
+  const std::string path = testing::TempDir() + "/drop_trace.csv";
+  {
+    TraceWriter w(path);
+    trace::DeclareColumns(&w);
+    for (int i = 0; i < 10; ++i) {
+      trace::TraceRecord r;
+      r.time = 0.1 * i;
+      r.phase = Code(TaskPhase::kHold);
+      r.holding = i < 3;                            // released at row 3
+      for (auto& f : r.finger) f.force_true = 1.0;  // gripped throughout: no drop by contacts
+      r.obj_pos = Vec3(0.08, 0, 0.05 - (i > 5 ? 0.01 * (i - 5) : 0.0));  // falls from row 6
+      trace::WriteRecord(r, &w);
+    }
+    w.Finalize();
+  }
+  const TraceTable t = TraceTable::ReadCsv(path);
+  const app::TraceReplay replay(t);
+  EXPECT_TRUE(replay.Moment(0).holding);
+  EXPECT_FALSE(replay.Moment(3).holding);
+  EXPECT_FALSE(replay.Moment(7).dropped) << "2 cm below: not yet";
+  EXPECT_TRUE(replay.Moment(9).dropped) << "4 cm below the release height";
+  EXPECT_NE(app::StoryCaption(0.9, replay.Moment(9)).find("DROPPED"), std::string::npos);
+}
+
 TEST_F(Fig8FrameTest, ObjectTextureHasContrast) {
   const Frame f = Render(Full());
   double light = 0, dark = 0;
