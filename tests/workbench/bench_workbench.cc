@@ -71,6 +71,7 @@ void BM_WorkbenchMemory(benchmark::State& state) {
   for (auto _ : state) {
     inhand::app::RunOptions o;
     o.out_dir = (std::filesystem::temp_directory_path() / "inhand_bench_mem").string();
+    o.replace_existing = true;  // the second length runs into the first one's folder
     o.figures = false;
     if (!inhand::app::Run(s, o).ok) state.SkipWithError("run failed");
   }
@@ -85,6 +86,7 @@ void BM_Workbench(benchmark::State& state) {
   for (auto _ : state) {
     inhand::app::RunOptions o;
     o.out_dir = out;
+    o.replace_existing = true;  // a previous bench run's folder
     o.figures = false;
     const auto r = inhand::app::Run(s, o);
     if (!r.ok) {
