@@ -1,5 +1,8 @@
 #include "app/video_sink.h"
 
+#include <sys/statvfs.h>
+
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -28,6 +31,39 @@ constexpr int kStoryWidth = 320, kStoryHeight = 240;  // storyboard tile size [p
 constexpr size_t kStoryMaxTiles = 30;
 constexpr size_t kSnapshots = 4;     // mjData copies in flight between the run and the renderer
 constexpr double kLabelLift = 0.02;  // finger labels sit this far out from the tip centre [m]
+
+// the encoder (OpenCV's FFmpeg writer) does not report a failed write: a full disk leaves an
+// MP4 cut short, without its index. A whole one is a chain of boxes (32-bit big-endian size,
+// then the type; size 1: a 64-bit size follows) that ends exactly at the end of the file and
+// holds a `moov` box.
+void CheckWholeMp4(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const uint64_t total = fs::file_size(path, ec);
+  uint64_t pos = 0;
+  bool moov = false;
+  while (in && !ec && pos + 8 <= total) {
+    unsigned char h[16];
+    in.seekg(static_cast<std::streamoff>(pos));
+    if (!in.read(reinterpret_cast<char*>(h), 8)) break;
+    uint64_t size = (uint64_t{h[0]} << 24) | (uint64_t{h[1]} << 16) | (h[2] << 8) | h[3];
+    if (size == 1 && in.read(reinterpret_cast<char*>(h + 8), 8)) {
+      size = 0;
+      for (int i = 8; i < 16; ++i) size = (size << 8) | h[i];
+    }
+    if (size < 8 || size > total - pos) break;
+    moov |= std::memcmp(h + 4, "moov", 4) == 0;
+    pos += size;
+  }
+  if (ec || pos != total || !moov) {
+    struct statvfs st {};
+    const bool full = statvfs(fs::path(path).parent_path().c_str(), &st) == 0 &&
+                      static_cast<uint64_t>(st.f_bavail) * st.f_frsize < (1u << 20);
+    throw std::runtime_error(path + ": cannot write: the video is cut short (" +
+                             std::to_string(total) + " bytes, no whole MP4)" +
+                             (full ? ": " + std::string(std::strerror(ENOSPC)) : ""));
+  }
+}
 
 std::array<float, 4> RoleColor(FingerRole r) {
   switch (r) {
@@ -169,9 +205,9 @@ class LiveVideo final : public FrameSink {
     if (!error_.empty()) throw std::runtime_error("video: " + error_);
     std::vector<std::string> files = {video_path_};
     if (!story_.empty()) {
-      const fs::path dir = fs::path(out_dir_) / "figures";
-      fs::create_directories(dir);
-      const std::string path = (dir / "storyboard.png").string();
+      const fs::path path_in_dir = fs::path(out_dir_) / kStoryboardFile;
+      fs::create_directories(path_in_dir.parent_path());
+      const std::string path = path_in_dir.string();
       WriteStoryboard(ThinTiles(std::move(story_), kStoryMaxTiles), "Storyboard — " + name_, path);
       files.push_back(path);
     }
@@ -194,8 +230,8 @@ class LiveVideo final : public FrameSink {
       renderer = std::make_unique<SceneRenderer>(model_, RenderOptionsOf(s));
       VideoOptions v;
       if (out_.frames_png) v.png_dir = (fs::path(out_dir_) / "frames").string();
-      writer = std::make_unique<VideoWriter>((fs::path(out_dir_) / "video.mp4").string(),
-                                             out_.width, out_.height, out_.fps, v);
+      writer = std::make_unique<VideoWriter>((fs::path(out_dir_) / kVideoFile).string(), out_.width,
+                                             out_.height, out_.fps, v);
       video_path_ = writer->path();
     } catch (...) {
       ready->set_exception(std::current_exception());
@@ -220,6 +256,7 @@ class LiveVideo final : public FrameSink {
         writer->Push(frame);
       }
       writer->Close();
+      CheckWholeMp4(writer->path());
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mu_);
       error_ = e.what();
@@ -480,6 +517,7 @@ int RenderRun(const RenderArgs& a) {
     writer.Push(frame);
   }
   writer.Close();
+  CheckWholeMp4(writer.path());
   // a run without video has no storyboard yet: the replay makes it
   const fs::path board = run / "figures" / "storyboard.png";
   const bool new_board = s.outputs.storyboard && !story.empty() && !fs::exists(board);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/log.h"
 #include "app/run_folder.h"
@@ -57,17 +58,27 @@ std::string SignalName(int sig) {
   }
 }
 
+// a file of a run that did not finish gets the partial marker: x.mp4 -> x.partial.mp4
+void MarkPartial(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return;
+  fs::rename(p, p.parent_path() / (p.stem().string() + ".partial" + p.extension().string()), ec);
+  if (ec) throw IoError(p.string() + ": cannot rename: " + ec.message());
+}
+
 // closes a video sink and gives its files the partial marker back: they play up to the point
-// the run reached, and say by their names that the run did not finish
-void CloseVideoAsPartial(std::unique_ptr<FrameSink> video) {
-  for (const auto& f : video->Close()) {
-    const fs::path p(f);
-    const fs::path partial =
-        p.parent_path() / (p.stem().string() + ".partial" + p.extension().string());
-    std::error_code ec;
-    fs::rename(p, partial, ec);
-    if (ec) throw IoError(p.string() + ": cannot rename: " + ec.message());
+// the run reached, and say by their names that the run did not finish. A sink that fails to
+// close (its disk full) may leave its video and storyboard cut short: those are marked too.
+void CloseVideoAsPartial(std::unique_ptr<FrameSink> video, const fs::path& dir) {
+  std::vector<std::string> files;
+  try {
+    files = video->Close();
+  } catch (...) {
+    MarkPartial(dir / kVideoFile);
+    MarkPartial(dir / kStoryboardFile);
+    throw;
   }
+  for (const auto& f : files) MarkPartial(f);
 }
 
 std::string HostName() {
@@ -125,7 +136,7 @@ class RunOutputs {
   void Finish(RunResult* result, nlohmann::ordered_json* manifest) {
     if (result->signal) {
       trace_->ClosePartial();
-      if (video_) CloseVideoAsPartial(std::move(video_));
+      if (video_) CloseVideoAsPartial(std::move(video_), dir_);
       result->status = "interrupted";
       (*manifest)["signal"] = SignalName(result->signal);
       char t[48];
@@ -135,8 +146,15 @@ class RunOutputs {
     }
     const std::string trace_path = trace_->Finalize();
     if (video_) {
-      video_->Close();
-      video_.reset();
+      // a video that cannot be finished (a full disk) is a failed run's, cut short
+      const std::unique_ptr<FrameSink> video = std::move(video_);
+      try {
+        video->Close();
+      } catch (...) {
+        MarkPartial(dir_ / kVideoFile);
+        MarkPartial(dir_ / kStoryboardFile);
+        throw;
+      }
     }
     result->metrics = metrics_->Values();
     result->outcome = metrics_->outcome();
@@ -156,7 +174,7 @@ class RunOutputs {
     result->error = error;
     if (video_) {
       try {
-        CloseVideoAsPartial(std::move(video_));
+        CloseVideoAsPartial(std::move(video_), dir_);
       } catch (const std::exception& e) {
         log().debug("closing the video of a failed run: {}", e.what());
       }
@@ -304,11 +322,14 @@ RunResult Run(const scenario::Scenario& s, const RunOptions& options) {
   // first: a run killed at any later point leaves a folder that says it did not finish
   folder.WriteManifest(manifest.dump(2) + "\n", false);
   RunOutputs out(s, options, dir);
+  // the world outlives the outputs' end: the video thread renders frames from its model until a
+  // failed run's video is closed (a world gone with the exception crashed it, exit 139)
+  std::optional<sim::World> live_world;
   try {
     // everything that can fail on bad input fails here, before the first step
     auto controller = MakeController(s);
     const std::string xml = sim::BuildSceneXml(s);
-    sim::World world(s, xml);
+    sim::World& world = live_world.emplace(s, xml);
     out.Open(world, xml);
     sim::HumanRelease human(s.object.human);
     sim::TrueRotation rotation(world.Truth().object.linear());

@@ -30,6 +30,10 @@ struct FrameContext {
   bool dropped = false;  // the metrics call the object dropped (MetricsAccumulator::dropped)
 };
 
+// the run's video and its storyboard in its folder (x.partial.* when the run did not finish)
+inline constexpr char kVideoFile[] = "video.mp4";
+inline constexpr char kStoryboardFile[] = "figures/storyboard.png";
+
 class FrameSink {
  public:
   virtual ~FrameSink() = default;

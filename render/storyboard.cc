@@ -3,7 +3,9 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -87,9 +89,15 @@ void WriteStoryboard(const std::vector<StoryboardTile>& tiles, const std::string
       cairo_show_text(c, ls[l].c_str());
     }
   }
-  if (cairo_status(c) != CAIRO_STATUS_SUCCESS ||
-      cairo_surface_write_to_png(surface.get(), path.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path + ": cannot write the storyboard");
+  if (cairo_status(c) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(path + ": cannot draw the storyboard");
+  // a write error with the system's reason (a full disk says "No space left on device")
+  if (const cairo_status_t st = cairo_surface_write_to_png(surface.get(), path.c_str());
+      st != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(path + ": cannot write the storyboard: " + cairo_status_to_string(st) +
+                             (st == CAIRO_STATUS_WRITE_ERROR && errno != 0
+                                  ? std::string(": ") + std::strerror(errno)
+                                  : ""));
 }
 
 }  // namespace inhand

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A full disk, as `inhand run` meets it: small tmpfs folders (root only; exit 77, which ctest
 # reports as skipped, where none can be mounted) that fill while the run holds its lock, streams
-# its trace, and draws its figures. Each time: exit 1, the file and the system's message on
+# its trace, draws its figures, and encodes its video. Each time: exit 1, the file and the system's message on
 # stderr, a manifest that says failed and lists exactly the files there, no metrics.json, and
 # what was kept whole (the trace's rows; a trace that was complete is the trace a lone run wrote).
 set -u
@@ -80,4 +80,18 @@ fig=$(sed -n 's|.*/run/\(figures/[^:]*\): cannot write.*|\1|p' err.txt)
 expect_failed "$fig"
 cmp -s "$mnt/run/trace.csv" ref/trace.csv || fail "the complete trace differs from a lone run's"
 umount "$mnt"
-echo "disk full: ok (lock, trace, $fig)"
+
+# 4. full while the video is encoded (OpenCV's encoder reports nothing: the MP4 is checked), a
+# small trace: the video cut short is kept as video.partial.mp4, never as video.mp4
+vsets=(--set duration=2 --set outputs.video=true --set outputs.width=640 --set outputs.height=480
+  --set outputs.figures=false --set outputs.storyboard=false --set outputs.trace_decimation=100)
+"$bin" run "$scn" --out vref --quiet "${vsets[@]}" 2>err.txt; rc=$?
+[ $rc -le 1 ] && [ -f vref/video.mp4 ] || fail "reference video run ($rc): $(cat err.txt)"
+sets=("${vsets[@]}")
+full_run $((($(pages vref -not -name video.mp4 -not -name manifest.json -not -name metrics.json) +
+  24 + $(pages vref/video.mp4) / 2) * 4))
+expect_failed video.mp4
+[ -f "$mnt/run/video.partial.mp4" ] && [ ! -e "$mnt/run/video.mp4" ] ||
+  fail "a video cut short must be video.partial.mp4: $(ls "$mnt/run")"
+umount "$mnt"
+echo "disk full: ok (lock, trace, $fig, video)"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A run's folder under the faults a user meets: two runs into one folder, Ctrl-C (SIGINT) and
-# SIGTERM during a run with video, SIGKILL mid-run and right after metrics.json. After each:
+# SIGTERM during a run with video, a run with video that fails, SIGKILL mid-run and right after
+# metrics.json. After each:
 # the exit code, what the manifest says, and what plot/diff say when they read the folder.
 set -u
 bin="$1"; src="$2"
@@ -79,6 +80,20 @@ if command -v xvfb-run >/dev/null; then
     view_err.txt || fail "view must say the run is incomplete: $(cat view_err.txt)"
 else
   echo "note: no xvfb-run, view of the interrupted run was not checked"
+fi
+
+# --- a run that fails (the simulation diverges) with video: exit 1, not a crash (the world went
+# with the exception while the video thread still drew from it: exit 139, a "running" manifest)
+"$bin" run "$src/tests/workbench/data/diverge.yaml" --out div --quiet --set outputs.video=true \
+  --set outputs.width=160 --set outputs.height=120 --set outputs.fps=20 2>div_err.txt; rc=$?
+[ $rc -eq 1 ] || fail "a diverging run with video must exit 1, got $rc: $(cat div_err.txt)"
+[ "$(status div)" = failed ] || fail "manifest of the diverged run says '$(status div)'"
+[ -f div/video.partial.mp4 ] && [ ! -e div/video.mp4 ] && [ ! -e div/metrics.json ] ||
+  fail "a failed run keeps video.partial.mp4 and writes no metrics: $(ls div)"
+if command -v ffprobe >/dev/null; then
+  ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 \
+    div/video.partial.mp4 >frames.txt || fail "the failed run's video does not play"
+  [ "$(cat frames.txt)" -gt 20 ] || fail "the failed run's video has $(cat frames.txt) frames"
 fi
 
 # --- SIGTERM: exit 143, interrupted
