@@ -260,6 +260,20 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("explore_force_filter", &v.explore_force_filter, Range::Closed(0, 10));
     p.Visit("dwell", &v.dwell, Range::Closed(0, 10));
   });
+  a.Map("gait", [&](Archive& p) {
+    GaitLimits& g = c->gait;
+    p.Visit("max_step", &g.max_step, Range::OpenClosed(0, 1));
+    p.Visit("min_step", &g.min_step, Range::OpenClosed(0, 1));
+    p.Visit("search", &g.search, Range::OpenClosed(0, 3));
+    p.Visit("resolution", &g.resolution, Range::OpenClosed(0, 0.5));
+    p.Visit("joint_margin", &g.joint_margin, Range::Closed(0, 1));
+    p.Visit("ik_tolerance", &g.ik_tolerance, Range::OpenClosed(0, 0.01));
+    p.Visit("min_pad_angle", &g.min_pad_angle, Range::Closed(0, M_PI));
+    p.Visit("min_step_duration", &g.min_step_duration, Range::OpenClosed(0, 60));
+    p.Visit("guard_dwell", &g.guard_dwell, Range::Closed(0, 10));
+    p.Visit("release_band", &g.release_band, Range::Closed(0, 10));
+    if (g.min_step > g.max_step) p.FailAt("min_step", "must not exceed max_step");
+  });
   a.Map(
       "grasp",
       [&](Archive& g) {

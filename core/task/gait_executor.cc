@@ -81,7 +81,10 @@ void GaitExecutor::Start(TaskContext* ctx, const RegraspTask& s, const GaitPlan&
   }
   period_start_ = frame.t;
   overhead_ = -1.0;
-  if (s.rotate) ctx->convergence.dwell = ctx->config->gait.guard_dwell;
+  if (s.rotate) {
+    ctx->convergence.dwell = ctx->config->gait.guard_dwell;
+    ctx->convergence.release_band = ctx->config->gait.release_band;
+  }
   regrasp_ = RegraspPlanner(rc);
   regrasp_.Start();
   StartAction(ctx, frame);
@@ -116,6 +119,9 @@ bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
     // settles on its small force while they do
     if (s.rotate && a.kind == ActionKind::kExplore && p.Released()) e.explorer_settled = true;
     e.explorer_at_goal = ended;
+    // at speed the explorer's slide back ends at its goal once it touches there: the grip
+    // action that follows settles the force (waiting for 0.1 N to settle here cost ~0.1 s)
+    if (s.rotate && a.kind == ActionKind::kRotate && p.AtGoal()) e.explorer_at_goal = true;
     e.grip_settled = ended && p.role() == FingerRole::kGrip;
   }
   e.motion_done = ctx->object && ctx->object->Done();

@@ -52,6 +52,11 @@ struct GaitLimits {
   // a rotate task's guards (explorer let go, re-grip settled) hold this long instead of the
   // convergence dwell: the forces settle within ~0.05 s of a switch [s]
   double guard_dwell = 0.05;
+  // ... and the others start turning the object once the explorer's low-passed force is
+  // within this of its exploration force: the last of its grip force decays while they turn,
+  // instead of before (a 0.1 N explorer at 0.25 N resists a step with ~0.25 N of friction,
+  // against three grip contacts at ~1.4 N) [N]
+  double release_band = 0.15;
 };
 
 struct GaitPlan {

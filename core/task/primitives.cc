@@ -108,7 +108,8 @@ FingerAssignment FingerHybridControl::Assign(const FingerView& v) {
   const double band =
       std::max(convergence_.force_tolerance * f_set, convergence_.force_tolerance_abs);
   const bool settled = v.t - start_t_ >= ramp_ && std::abs(filtered_ - f_set) <= band;
-  const bool released = v.t - start_t_ >= ramp_ && filtered_ <= f_set + band;
+  const bool released =
+      v.t - start_t_ >= ramp_ && filtered_ <= f_set + std::max(band, convergence_.release_band);
   if (!released)
     released_since_ = -1.0;
   else if (released_since_ < 0)
@@ -117,6 +118,7 @@ FingerAssignment FingerHybridControl::Assign(const FingerView& v) {
   Vec3 d = goal_ - v.tip;
   if (!v.direction.isZero()) d -= v.direction * v.direction.dot(d);
   Track(settled && d.norm() <= convergence_.position_tolerance, v.t);
+  at_goal_ = d.norm() <= convergence_.position_tolerance && filtered_ >= 0.5 * f_set;
   FingerAssignment a;
   a.law = PrimitiveKind::kHybrid;
   a.goal = goal_;

@@ -38,6 +38,9 @@ struct ConvergenceConfig {
   // an exploring finger judges "settled" on its sensed force low-passed with this time
   // constant: at 0.1 N the pad is near the tactile threshold and single readings flicker [s]
   double explore_force_filter = 0.03;
+  // an exploring finger has let go (Released) once its low-passed force is within
+  // max(this, the force band) above its set force (a rotate task's GaitLimits::release_band)
+  double release_band = 0.0;
 };
 
 class Primitive {
@@ -59,6 +62,8 @@ class FingerPrimitive : public Primitive {
   // the finger has let go of the object (an exploring finger, FingerHybridControl); false for
   // the others
   virtual bool Released() const { return false; }
+  // at its goal and touching (an exploring finger, FingerHybridControl); false for the others
+  virtual bool AtGoal() const { return false; }
 
  protected:
   // true once `condition` has held for the dwell time
@@ -126,10 +131,14 @@ class FingerHybridControl final : public FingerPrimitive {
   bool Released() const override {
     return released_since_ >= 0 && last_t_ - released_since_ >= dwell();
   }
+  // at the goal in the tangent plane and touching (low-passed force above the tactile
+  // threshold's order), whether or not the force has settled on its set-point yet
+  bool AtGoal() const override { return at_goal_; }
 
  private:
   double dwell() const { return convergence_.dwell; }
   double released_since_ = -1.0;
+  bool at_goal_ = false;
   Vec3 goal_;
   double force_;
   double ramp_ = 0.0;

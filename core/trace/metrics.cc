@@ -78,6 +78,19 @@ double MetricsAccumulator::Time(double t) const {
   return std::abs(per_second * dt - 1.0) < 1e-9 ? k / per_second : k * dt;
 }
 
+double OffAxisAngle(const Quat& rotation, const Vec3& axis) {
+  // swing-twist: rotation = swing * twist, twist about `axis`; the swing is what no rotation
+  // about the axis explains. Path-independent, unlike the integrated angular velocity's
+  // off-axis part, which a wobble while turning leaves non-zero where the orientation is exact
+  const Vec3 v(rotation.x(), rotation.y(), rotation.z());
+  const Vec3 p = axis * axis.dot(v);
+  Quat twist(rotation.w(), p.x(), p.y(), p.z());
+  if (twist.norm() < 1e-12) return M_PI;  // a half turn about an axis at right angles
+  twist.normalize();
+  const Quat swing = rotation * twist.conjugate();
+  return 2.0 * std::acos(std::min(1.0, std::abs(swing.w())));
+}
+
 void MetricsAccumulator::Add(const std::vector<double>& r) {
   const double t = r[t_];
   if (rows_ == 0) t_first_ = t;
@@ -133,6 +146,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
   if (active && (!was_active_ || motion_id != last_motion_id_)) {
     motion_start_pos_ = pos;
     motion_start_cum_ = cum;
+    motion_start_q_ = q;
   }
   last_motion_id_ = motion_id;
   if (active && rel_ >= 0 && des_rot_ >= 0 && !dropped_) {
@@ -159,7 +173,8 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
       const Vec3 turned = cum - motion_start_cum_;
       const double about = row_axis_.dot(turned);
       peak_about_ = std::abs(about) > std::abs(peak_about_) ? about : peak_about_;
-      max_off_axis_ = std::max(max_off_axis_, (turned - about * row_axis_).norm());
+      off_axis_ = OffAxisAngle(q * motion_start_q_.conjugate(), row_axis_);
+      max_off_axis_ = std::max(max_off_axis_, off_axis_);
     }
     const Vec3 dtr =
         des_trans_ >= 0 ? Vec3(r[des_trans_], r[des_trans_ + 1], r[des_trans_ + 2]) : Vec3::Zero();
@@ -295,7 +310,7 @@ MetricList MetricsAccumulator::Values() const {
     m.emplace_back("rotation.about_axis_rad", or_null(about));
     m.emplace_back("rotation.desired_about_axis_rad", or_null(axis_.dot(des_last_)));
     m.emplace_back("rotation.peak_about_axis_rad", or_null(peak_about_));
-    m.emplace_back("rotation.off_axis_final_rad", or_null((turned - about * axis_).norm()));
+    m.emplace_back("rotation.off_axis_final_rad", or_null(off_axis_));
     m.emplace_back("rotation.off_axis_max_rad", or_null(max_off_axis_));
     m.emplace_back("rotation.manipulation_period_s",
                    period_start_ >= 0 ? MetricValue(Time(period)) : MetricValue(nullptr));

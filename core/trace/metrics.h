@@ -33,6 +33,9 @@ using MetricList = std::vector<std::pair<std::string, MetricValue>>;
 // "null", "true", "0.0029", the text
 std::string MetricText(const MetricValue& v);
 // the number of a metric (true 1, false 0); NaN for null, text or a missing key
+// the angle of the part of `rotation` that is not about unit `axis` (the swing of its
+// swing-twist decomposition) [rad]: how far an orientation is from a pure turn about the axis
+double OffAxisAngle(const Quat& rotation, const Vec3& axis);
 double MetricNumber(const MetricList& m, const std::string& key);
 
 struct MetricsOptions {
@@ -87,7 +90,8 @@ class MetricsAccumulator {
   Vec3 motion_start_pos_ = Vec3::Zero(), motion_start_cum_ = Vec3::Zero();
   double rot_sq_ = 0, rot_max_ = 0, rot_final_ = 0, pos_sq_ = 0, pos_max_ = 0, pos_final_ = 0;
   size_t active_rows_ = 0;
-  double peak_des_rot_ = 0, peak_about_ = 0, max_off_axis_ = 0;
+  double peak_des_rot_ = 0, peak_about_ = 0, max_off_axis_ = 0, off_axis_ = 0;
+  Quat motion_start_q_ = Quat::Identity();
   // the commanded axis (direction of the largest desired rotation), the last one seen, the
   // manipulation period and the integrated rotation at its ends
   Vec3 axis_ = Vec3::Zero(), row_axis_ = Vec3::Zero(), des_last_ = Vec3::Zero();

@@ -19,6 +19,10 @@ const std::vector<std::string> kColumns = {"time",
                                            "obj/true/pos/x",
                                            "obj/true/pos/y",
                                            "obj/true/pos/z",
+                                           "obj/true/quat/w",
+                                           "obj/true/quat/x",
+                                           "obj/true/quat/y",
+                                           "obj/true/quat/z",
                                            "obj/true/rel_rot/x",
                                            "obj/true/rel_rot/y",
                                            "obj/true/rel_rot/z",
@@ -56,6 +60,7 @@ void Feed(MetricsAccumulator* m, double end, double dt,
     const double t = k * dt;  // accumulates like a simulation clock
     std::map<std::string, double> v = {{"time", t},
                                        {"obj/true/pos/z", 0.055},
+                                       {"obj/true/quat/w", 1.0},
                                        {"human/holding", t < 0.5 ? 1.0 : 0.0},
                                        {"task/phase", Code(TaskPhase::kTask)},
                                        {"task/pending", 1.0}};
@@ -165,6 +170,11 @@ TEST(Metrics, RotationIsMeasuredAboutTheCommandedAxisPastHalfATurn) {
     // the rotation vector wraps at pi; the metrics must not use it for the axis angle
     const double a = std::remainder(s * 6.9 / 7.0, 2 * M_PI);
     (*v)["obj/true/rel_rot/y"] = a;
+    // the orientation: tilted 0.05 s / 7 about x after turning about y, from a start 0.3 about y
+    const Quat q = Quat(Eigen::AngleAxisd(0.05 * s / 7.0, Vec3::UnitX())) *
+                   Quat(Eigen::AngleAxisd(0.3 + s * 6.9 / 7.0, Vec3::UnitY()));
+    (*v)["obj/true/quat/w"] = q.w(), (*v)["obj/true/quat/x"] = q.x();
+    (*v)["obj/true/quat/y"] = q.y(), (*v)["obj/true/quat/z"] = q.z();
     if (t > 7.9) (*v)["task/phase"] = Code(TaskPhase::kEnd), (*v)["task/pending"] = 0;
   });
   const MetricList v = m.Values();
@@ -176,7 +186,37 @@ TEST(Metrics, RotationIsMeasuredAboutTheCommandedAxisPastHalfATurn) {
   EXPECT_NEAR(MetricNumber(v, "rotation.manipulation_period_s"), 7.0, 1e-9);
   EXPECT_NEAR(MetricNumber(v, "rotation.rate_about_axis_rad_per_s"), 6.9 / 7.0, 1e-3);
   EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_final_rad"), 0.05, 1e-3);
+  EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_max_rad"), 0.05, 1e-3);
   EXPECT_EQ(Status(v), "ok");
+}
+
+TEST(Metrics, OffAxisDriftIsTheOrientationsTiltNotTheIntegratedRateOffTheAxis) {
+  // turning about z while wobbling +-0.1 rad about x and y: the integrated angular velocity
+  // picks up an off-axis part, the orientation ends a pure turn about z (and never tilts more
+  // than the wobble)
+  EXPECT_NEAR(OffAxisAngle(Quat(Eigen::AngleAxisd(2.0, Vec3::UnitZ())), Vec3::UnitZ()), 0.0, 1e-12);
+  const Quat tilted =
+      Quat(Eigen::AngleAxisd(0.1, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(2.5, Vec3::UnitZ()));
+  EXPECT_NEAR(OffAxisAngle(tilted, Vec3::UnitZ()), 0.1, 1e-9);
+  EXPECT_NEAR(OffAxisAngle(tilted, -Vec3::UnitZ()), 0.1, 1e-9);  // either sense of the axis
+  MetricsAccumulator m(kColumns);
+  Feed(&m, 4.0, 0.002, [](double t, auto* v) {
+    const double s = std::clamp(t - 1.0, 0.0, 3.0);
+    (*v)["task/motion_active"] = t >= 1.0;
+    (*v)["task/motion_id"] = 1;
+    (*v)["task/des_rot/z"] = s;
+    (*v)["obj/true/cum_rot/z"] = s;
+    (*v)["obj/true/cum_rot/x"] = 0.3 * s / 3.0;  // what integrating a wobble left behind
+    const double w = 0.1 * std::sin(2 * M_PI * s / 3.0);
+    const Quat q =
+        Quat(Eigen::AngleAxisd(w, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(s, Vec3::UnitZ()));
+    (*v)["obj/true/quat/w"] = q.w(), (*v)["obj/true/quat/x"] = q.x();
+    (*v)["obj/true/quat/y"] = q.y(), (*v)["obj/true/quat/z"] = q.z();
+    if (t > 3.9) (*v)["task/phase"] = Code(TaskPhase::kEnd), (*v)["task/pending"] = 0;
+  });
+  const MetricList v = m.Values();
+  EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_max_rad"), 0.1, 2e-3);
+  EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_final_rad"), 0.0, 1e-6);
 }
 
 TEST(Metrics, NoCommandedRotationGivesNullAxisMetrics) {
