@@ -36,7 +36,12 @@ controller:
   position:
     max_step_rotation: 0.004     # rad per cycle
     max_step_translation: 0.0005 # m per cycle
-    rotation_gain: 0.01          # share of the orientation error corrected per cycle
+    # share of the orientation error corrected per cycle. 0.04 rather than local_controller's
+    # 0.01: in a gait the grip changes every period and each change kicks the object; at 0.01
+    # the drift of the z gait reached 0.17 rad off its axis, at 0.04 0.09, and the paper's gait
+    # runs track about twice as well (Fig. 10 RMS 0.023 -> 0.013 rad, large-scale sphere
+    # 0.028 -> 0.013, cylinder 0.026 -> 0.011; state sequences unchanged). 0.08 dropped +y.
+    rotation_gain: 0.04
     translation_gain: 0.03
     resultant_p: 100             # N/m: position error -> desired resultant force
     resultant_i: 1000            # N/(m s)
@@ -55,6 +60,10 @@ controller:
     # these and the rotate task's 0.05 s guard dwell)
     tangent_gain: 10.0
     slide_speed: 0.08
+  # rotate tasks: the guards (explorer let go, re-grip settled) hold 0.03 s (the forces settle
+  # within ~0.03 s of a switch, gait_sphere traces), and the others turn once the explorer is
+  # within 0.15 N of its 0.1 N (core/task/gait_plan.h, GaitLimits)
+  gait: {guard_dwell: 0.03, release_band: 0.15}
   ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
   convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
   grasp:

@@ -29,5 +29,5 @@ noise:
 controller:
   tasks:
     - {type: hold, duration: 0.5}
-    - {type: rotate, axis: [1, 0, 0], angle: 6.4, rate: 0.3}
+    - {type: rotate, axis: [1, 0, 0], angle: 6.4, rate: 0.5}
     - {type: hold, duration: 1.0}
