@@ -36,12 +36,10 @@ controller:
   position:
     max_step_rotation: 0.004     # rad per cycle
     max_step_translation: 0.0005 # m per cycle
-    # share of the orientation error corrected per cycle. 0.04 rather than local_controller's
-    # 0.01: in a gait the grip changes every period and each change kicks the object; at 0.01
-    # the drift of the z gait reached 0.17 rad off its axis, at 0.04 0.09, and the paper's gait
-    # runs track about twice as well (Fig. 10 RMS 0.023 -> 0.013 rad, large-scale sphere
-    # 0.028 -> 0.013, cylinder 0.026 -> 0.011; state sequences unchanged). 0.08 dropped +y.
-    rotation_gain: 0.04
+    # share of the orientation error corrected per cycle. 0.04 would halve the gait runs'
+    # orientation error (Fig. 10 RMS 0.023 -> 0.013 rad) and the z gait's drift off its axis
+    # (0.17 -> 0.09 rad), but contingency_push_far then drops after its push (0.02 too)
+    rotation_gain: 0.01
     translation_gain: 0.03
     resultant_p: 100             # N/m: position error -> desired resultant force
     resultant_i: 1000            # N/(m s)
