@@ -3,12 +3,12 @@
 # seeds, one gait controller configuration for all. The README's gait-axis table is this
 # sweep's summary.md:
 #   ./inhand sweep scenarios/sweeps/gait_axis_matrix.yaml
-# Seeds 1-3 here; the ctest matrix (ctest --preset long -R GaitMatrix) checks seeds 1-5 against
+# Seeds 1-5, as the ctest matrix (ctest --preset long -R GaitMatrix) that checks them against
 # its acceptance. More seeds: --seeds 1-5; another axis: one more entry in both lists below.
 scenario: ../paper/gait_sphere.yaml
 name: gait_axis_matrix
 set: {outputs.video: false}
-seeds: 1-3
+seeds: 1-5
 rms_metric: orientation.rms_error_rad
 metrics:
   - rotation.about_axis_rad

@@ -19,6 +19,6 @@ done
 [ "$n" -ge 3 ] || { echo "FAIL: expected the local and the two gait sweep files"; exit 1; }
 [ "$(wc -l < "$tmp/local_object_matrix/jobs.txt")" -eq 31 ] || { echo "FAIL: local matrix size"; exit 1; }
 [ "$(wc -l < "$tmp/gait_seed_matrix/jobs.txt")" -eq 7 ] || { echo "FAIL: gait matrix size"; exit 1; }
-[ "$(wc -l < "$tmp/gait_axis_matrix/jobs.txt")" -eq 21 ] || { echo "FAIL: gait axis matrix size"; exit 1; }
+[ "$(wc -l < "$tmp/gait_axis_matrix/jobs.txt")" -eq 35 ] || { echo "FAIL: gait axis matrix size"; exit 1; }
 grep -q "axis-+x_seed-1" "$tmp/gait_axis_matrix/sweep.json" || { echo "FAIL: axis labels"; exit 1; }
 echo PASS
