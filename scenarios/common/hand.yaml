@@ -56,7 +56,7 @@ noise:
   tactile: {point_sigma: 0.0, force_sigma: 0.0}
   joints: {sigma: 0.0}
 cameras:
-  - {name: front, position: [0.205, 0.105, 0.125], lookat: [0.085, 0.0, 0.06], fovy: 45}
+  - {name: front, position: [0.205, 0.105, 0.125], lookat: [0.085, 0.0, 0.053], fovy: 37}
   - {name: side, position: [0.09, -0.32, 0.06], lookat: [0.07, 0.0, 0.03], fovy: 45}
   - {name: top, position: [0.12, 0.0, 0.35], lookat: [0.07, 0.0, 0.03], fovy: 45}
 outputs:
