@@ -94,5 +94,15 @@ grasp:
   EXPECT_NE(e.find("controller.grasp.points.R: missing"), std::string::npos) << e;
 }
 
+TEST(ControllerYaml, GaitLimitsAreCheckedWhereTheyAreWritten) {
+  EXPECT_EQ(Error(std::string(kGrasp) + "gait: {guard_dwell: 0.03, release_band: 0.15}\n"), "");
+  const std::string e = Error(std::string(kGrasp) + "gait: {max_step: 0.1, min_step: 0.2}\n");
+  EXPECT_NE(e.find("task.yaml:4: controller.gait.min_step: must not exceed max_step"),
+            std::string::npos)
+      << e;
+  const std::string r = Error(std::string(kGrasp) + "gait: {release_band: -1}\n");
+  EXPECT_NE(r.find("controller.gait.release_band"), std::string::npos) << r;
+}
+
 }  // namespace
 }  // namespace inhand::scenario
