@@ -117,8 +117,9 @@ FingerAssignment FingerHybridControl::Assign(const FingerView& v) {
   // at the goal in the tangent plane (the normal offset is the surface's business)
   Vec3 d = goal_ - v.tip;
   if (!v.direction.isZero()) d -= v.direction * v.direction.dot(d);
-  Track(settled && d.norm() <= convergence_.position_tolerance, v.t);
-  at_goal_ = d.norm() <= convergence_.position_tolerance && filtered_ >= 0.5 * f_set;
+  const bool at_position = d.norm() <= convergence_.position_tolerance;
+  Track(settled && at_position, v.t);
+  at_goal_ = at_position && filtered_ >= 0.5 * f_set;
   FingerAssignment a;
   a.law = PrimitiveKind::kHybrid;
   a.goal = goal_;

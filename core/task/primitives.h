@@ -131,8 +131,8 @@ class FingerHybridControl final : public FingerPrimitive {
   bool Released() const override {
     return released_since_ >= 0 && last_t_ - released_since_ >= dwell();
   }
-  // at the goal in the tangent plane and touching (low-passed force above the tactile
-  // threshold's order), whether or not the force has settled on its set-point yet
+  // at the goal in the tangent plane and touching (low-passed force at least half the set
+  // force), whether or not the force has settled on its set-point yet
   bool AtGoal() const override { return at_goal_; }
 
  private:

@@ -1,7 +1,6 @@
 // Ground-truth measures of a commanded rotation (issue 10), from a run's trace: the rotation
 // about the commanded axis, how far the axis itself has tilted, and the mean rate over the
-// first 2 pi. Until the metrics carry "rotation about the commanded axis" (core/trace/metrics)
-// they are computed here.
+// first 2 pi, counted from the release (the metrics count from the motion's start).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -9,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/trace/metrics.h"
 #include "core/trace/trace_table.h"
 
 namespace inhand::testing {
@@ -42,9 +42,7 @@ inline RotationMeasure MeasureRotation(const std::string& trace, Eigen::Vector3d
     const Eigen::Quaterniond q(qw[i], qx[i], qy[i], qz[i]);
     if (!released) q0 = q;
     released = true;
-    // the palm-frame rotation since release carries the axis off itself by its swing angle
-    const Eigen::Vector3d moved = (q * q0.conjugate()) * axis;
-    m.max_drift = std::max(m.max_drift, std::acos(std::clamp(moved.dot(axis), -1.0, 1.0)));
+    m.max_drift = std::max(m.max_drift, OffAxisAngle(q * q0.conjugate(), axis));
     m.about_axis = Eigen::Vector3d(cx[i], cy[i], cz[i]).dot(axis);
     if (m.start < 0 && state[i] > 0) m.start = time[i];
     if (m.full_turn < 0 && m.about_axis >= 2 * M_PI) m.full_turn = time[i];
