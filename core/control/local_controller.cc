@@ -19,7 +19,11 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   posture_ = q_des_;
   last_t_ = frame.t;
   estimator_.Reset();
-  resultant_integral_ = load_ = Vec3::Zero();
+  resultant_integral_ = load_ = velocity_ = Vec3::Zero();
+  gripping_.fill(false);
+  tip_point_valid_.fill(false);
+  slip_speed_.fill(0.0);
+  slip_.fill(1.0);
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
@@ -52,6 +56,60 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
   }
 }
 
+void LocalManipulationController::UpdateSlip(const SensorFrame& frame, double dt) {
+  if (config_.slip_speed <= 0) return;
+  const double w =
+      config_.slip_filter_time > 0 ? std::min(1.0, dt / config_.slip_filter_time) : 1.0;
+  const double relax =
+      config_.slip_relax_time > 0 ? std::min(1.0, dt / config_.slip_relax_time) : 1.0;
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const TactileReading& tac = frame.tactile[i];
+    // only a grip contact slips in the sense of G1 (an explorer slides on purpose)
+    if (!tac.in_contact || law_[i] != PrimitiveKind::kComposite) {
+      tip_point_valid_[i] = false;
+      slip_speed_[i] = 0.0;
+      slip_[i] += relax * (1.0 - slip_[i]);
+      continue;
+    }
+    const Pose tip = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
+    const Vec3 local = tip.inverse() * tac.point;
+    if (tip_point_valid_[i] && dt > 0) {
+      const double speed = (local - tip_point_[i]).norm() / dt;
+      slip_speed_[i] += w * (speed - slip_speed_[i]);
+    }
+    tip_point_[i] = local;
+    tip_point_valid_[i] = true;
+    if (slip_speed_[i] > config_.slip_speed)
+      slip_[i] = std::min(config_.max_slip, slip_[i] + config_.slip_rise * dt);
+    else
+      slip_[i] += relax * (1.0 - slip_[i]);
+  }
+}
+
+void LocalManipulationController::UpdateVelocity(
+    const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment,
+    double dt) {
+  // the object's unexpected velocity from the grip tips that touched it last tick and still
+  // do: a tip in sticking contact moves with the object, so its displacement less the one it
+  // was commanded (the planned object motion at its contact, eq. 2) is the object's motion
+  // nobody asked for (a released weight sagging, a push; and a correction of the pose error,
+  // which the damping then slows down like a D term on that error)
+  if (dt <= 0) return;
+  Vec3 sum = Vec3::Zero();
+  int n = 0;
+  for (int i = 0; i < kNumFingers; ++i) {
+    if (!gripping_[i] || assignment[i].law != PrimitiveKind::kComposite ||
+        !frame.tactile[i].in_contact)
+      continue;
+    sum += tip_[i] - tip_last_[i] - commanded_[i];
+    ++n;
+  }
+  const Vec3 sample = n > 0 ? Vec3(sum / (n * dt)) : Vec3::Zero();
+  const double w = config_.velocity_time > 0 ? std::min(1.0, dt / config_.velocity_time) : 1.0;
+  velocity_ += w * (sample - velocity_);
+}
+
 bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
   std::array<bool, kNumFingers> grip{};
   std::array<Vec3, kNumFingers> points{};
@@ -76,6 +134,7 @@ ForcePlan LocalManipulationController::PlanForces(
     c.point = contact_[i];
     if (a.law == PrimitiveKind::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
     if (config_.normal_directions) c.direction = normal_[i];
+    c.slip = slip_[i];
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
   }
@@ -88,6 +147,8 @@ LocalOutput LocalManipulationController::Step(
   const double dt = std::max(0.0, frame.t - last_t_);
   last_t_ = frame.t;
   UpdateContacts(frame);
+  UpdateVelocity(frame, assignment, dt);
+  UpdateSlip(frame, dt);
 
   // position planner: this cycle's desired motion and the pose error, both as eq. (1)-(2)
   Pose m_ff = Pose::Identity(), m_fb = Pose::Identity();
@@ -104,10 +165,13 @@ LocalOutput LocalManipulationController::Step(
     const double bound =
         std::min(config_.force.max_force,
                  std::max(config_.max_resultant, config_.resultant_margin * load_.norm()));
+    // load take-up: damping of the object's unexpected motion, taken over by the integral
+    const Vec3 damping = -config_.resultant_d * velocity_;
     resultant_integral_ += config_.resultant_i * dt * e;
+    if (config_.uptake_time > 0) resultant_integral_ += (dt / config_.uptake_time) * damping;
     if (resultant_integral_.norm() > bound)
       resultant_integral_ *= bound / resultant_integral_.norm();
-    resultant = config_.resultant_p * e + resultant_integral_;
+    resultant = config_.resultant_p * e + resultant_integral_ + damping;
     if (resultant.norm() > bound) resultant *= bound / resultant.norm();
   } else {
     resultant_integral_.setZero();
@@ -163,6 +227,7 @@ LocalOutput LocalManipulationController::Step(
           dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
         composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt);
+        commanded_[i] = dp_ff;  // the object motion this contact was asked to follow
         fo.direction = u;
         fo.force_desired = f_des;
         break;
@@ -175,6 +240,8 @@ LocalOutput LocalManipulationController::Step(
     }
     if (!u.isZero()) direction_[i] = u;
     fo.x_cmd = s.x_cmd;
+    gripping_[i] = a.law == PrimitiveKind::kComposite && tac.in_contact;
+    tip_last_[i] = tip_[i];
 
     if (a.law != PrimitiveKind::kNone) {
       const IkResult r =

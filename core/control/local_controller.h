@@ -41,7 +41,31 @@ struct LocalControllerConfig {
   double max_resultant = 1.5;     // [N]
   double resultant_margin = 0.0;  // [-]; 0: the bound stays max_resultant
   double load_time = 0.02;        // [s]
-  double normal_filter = 0.2;     // EMA weight of a new contact-normal sample per tick [-]
+  // Load take-up (the release hands the unknown weight over in one step; the vision PI needs
+  // ~0.3 s to see it, a 250 g sphere falls 3 cm in 0.1 s). The grip tips' sensed motion (joint
+  // angles, every tick) less the motion each was commanded is the object's unexpected velocity
+  // v (rigid contacts: the tips move with it); the resultant opposes it, R_d = -resultant_d v,
+  // and the integral takes that force over as load within uptake_time:
+  //     dI/dt = resultant_i e + R_d / uptake_time,
+  // so the damping catches a released weight within a few ticks and the integral holds it
+  // once the object stops. v is an EMA over velocity_time. 0 gains: off (the paper's PI).
+  double resultant_d = 0.0;     // [N s/m]
+  double uptake_time = 0.0;     // [s]; 0: the integral does not take the damping over
+  double velocity_time = 0.01;  // [s]
+  // Slip (force_planner.h, s_i of G1-G2). A grip contact that sticks stays where it is on the
+  // fingertip: the composite law moves the tip with its contact (eq. 2), and the object rolling
+  // on the tip moves the point slowly (the rotation's share, ~1 mm/s in the Fig. 8 task). A
+  // contact point that runs over the fingertip (the tip link's frame, from the joint angles)
+  // faster than slip_speed is sliding on the object: the friction cone of the true µ was left.
+  // While it slides its s_i rises at slip_rise per second (at most max_slip), raising that
+  // contact's minimum force and the grip level; it relaxes back to 1 with slip_relax_time.
+  // The speed is an EMA over slip_filter_time. slip_speed 0: off (s_i = 1).
+  double slip_speed = 0.0;         // [m/s]
+  double slip_rise = 4.0;          // [1/s]
+  double max_slip = 2.0;           // [-]
+  double slip_relax_time = 2.0;    // [s]
+  double slip_filter_time = 0.02;  // [s]
+  double normal_filter = 0.2;      // EMA weight of a new contact-normal sample per tick [-]
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
   double max_lost_time = 0.5;  // a lost contact's last point stays in the force plan [s]
@@ -103,11 +127,17 @@ class LocalManipulationController {
   bool has_contact_point(Finger f) const { return contact_time_[Index(f)] > -1e299; }
   const Vec3& normal(Finger f) const { return normal_[Index(f)]; }
   const FingerLawState& law_state(Finger f) const { return state_[Index(f)]; }
+  // s_i of the grip law (1: no slip seen) and the contact's speed over the fingertip [m/s]
+  double slip(Finger f) const { return slip_[Index(f)]; }
+  double slip_speed(Finger f) const { return slip_speed_[Index(f)]; }
   const LocalControllerConfig& config() const { return config_; }
   const HandModel& model() const { return model_; }
 
  private:
   void UpdateContacts(const SensorFrame& frame);
+  void UpdateSlip(const SensorFrame& frame, double dt);
+  void UpdateVelocity(const SensorFrame& frame,
+                      const std::array<FingerAssignment, kNumFingers>& assignment, double dt);
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
                        const Vec3& resultant, std::array<int, kNumFingers>* slot) const;
@@ -128,6 +158,15 @@ class LocalManipulationController {
   std::array<double, kNumFingers> contact_time_{};
   Vec3 resultant_integral_ = Vec3::Zero();
   Vec3 load_ = Vec3::Zero();  // the inferred load L
+  // load take-up: last tick's tips of the grip fingers in contact, the displacement each was
+  // commanded, and the object's unexpected velocity v (EMA)
+  std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};
+  std::array<bool, kNumFingers> gripping_{};
+  Vec3 velocity_ = Vec3::Zero();
+  // slip: the contact point in the tip link's frame last tick, its speed there (EMA), s_i
+  std::array<Vec3, kNumFingers> tip_point_{};
+  std::array<bool, kNumFingers> tip_point_valid_{};
+  std::array<double, kNumFingers> slip_speed_{}, slip_{};
   double last_t_ = 0.0;
 };
 

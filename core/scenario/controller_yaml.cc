@@ -199,6 +199,13 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("normal_filter", &l.normal_filter, Range::OpenClosed(0, 1));
   a.Enum("force_direction", &l.normal_directions, {{"centroid", false}, {"normal", true}});
   a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
+  a.Map("slip", [&](Archive& p) {
+    p.Visit("speed", &l.slip_speed, Range::Closed(0, 10));
+    p.Visit("rise", &l.slip_rise, Range::Closed(0, 1000));
+    p.Visit("max", &l.max_slip, Range::Closed(1, 20));
+    p.Visit("relax_time", &l.slip_relax_time, Range::Closed(0, 600));
+    p.Visit("filter_time", &l.slip_filter_time, Range::Closed(0, 10));
+  });
   a.Visit("explore_force", &c->explore_force, Range::Closed(0, 10));
   a.Visit("explore_ramp", &c->explore_ramp, Range::Closed(0, 10));
   // `pose_filter_time`: both estimator time constants at once (the vision low-pass); read, not
@@ -232,6 +239,9 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("max_resultant", &l.max_resultant, Range::Closed(0, 20));
     p.Visit("resultant_margin", &l.resultant_margin, Range::Closed(0, 100));
     p.Visit("load_time", &l.load_time, Range::Closed(0, 60));
+    p.Visit("resultant_d", &l.resultant_d, Range::Closed(0, 1e4));
+    p.Visit("uptake_time", &l.uptake_time, Range::Closed(0, 60));
+    p.Visit("velocity_time", &l.velocity_time, Range::Closed(0, 10));
   });
   a.Map("composite", [&](Archive& p) {
     CompositeConfig& k = l.composite;

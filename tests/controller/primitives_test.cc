@@ -143,6 +143,37 @@ TEST_F(PrimitiveTest, HybridControlExploresWithASmallForce) {
   EXPECT_EQ(p.role(), FingerRole::kExplore);
 }
 
+// slip (local_controller.h): a grip contact that stays put on the fingertip keeps s_i = 1; one
+// whose sensed point runs over the fingertip faster than slip_speed raises s_i, which relaxes
+// back once the point stops
+TEST_F(PrimitiveTest, AContactRunningOverTheFingertipRaisesItsSlipFactor) {
+  LocalControllerConfig config;
+  config.slip_speed = 0.005;
+  LocalManipulationController local(Hand(), config);
+  WallPlant plant(kF, q0_, wall_, -Vec3::UnitX(), 150);
+  local.Reset(plant.frame);
+  std::array<FingerAssignment, kNumFingers> a{};
+  a[Index(kF)].law = PrimitiveKind::kComposite;
+  a[Index(kF)].force = 0.5;
+  Vec3 offset = Vec3::Zero();  // the sensed point's run over the fingertip
+  auto run = [&](double seconds, const Vec3& speed) {
+    for (double t = 0; t < seconds; t += kDt) {
+      offset += speed * kDt;
+      plant.frame.tactile[Index(kF)].point += offset;
+      const LocalOutput out = local.Step(plant.frame, ObjectTarget{}, a);
+      plant.Step(out.q_desired, kDt);
+    }
+  };
+  run(2.0, Vec3::Zero());
+  ASSERT_TRUE(plant.frame.tactile[Index(kF)].in_contact);
+  EXPECT_NEAR(local.slip(kF), 1.0, 1e-9);  // pressing, not sliding
+  run(0.2, Vec3(0, 0.02, 0));              // 2 cm/s along the wall
+  EXPECT_GT(local.slip_speed(kF), 0.015);
+  EXPECT_GT(local.slip(kF), 1.4);
+  run(4.0, Vec3::Zero());  // relaxes with slip_relax_time (2 s)
+  EXPECT_LT(local.slip(kF), 1.2);
+}
+
 // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
 // is judged on the low-passed force, so a flickering 0.1 N reading still converges
 TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
