@@ -150,7 +150,8 @@ TEST_F(PrimitiveTest, AContactRunningOverTheFingertipRaisesItsSlipFactor) {
   LocalControllerConfig config;
   config.slip_speed = 0.005;
   LocalManipulationController local(Hand(), config);
-  WallPlant plant(kF, q0_, wall_, -Vec3::UnitX(), 150);
+  // the wall just touching the fingertip (0.5 mm deep), so the grip law presses from the start
+  WallPlant plant(kF, q0_, tip0_ + Vec3(Hand().tip_radius(kF) - 0.0005, 0, 0), -Vec3::UnitX(), 150);
   local.Reset(plant.frame);
   std::array<FingerAssignment, kNumFingers> a{};
   a[Index(kF)].law = PrimitiveKind::kComposite;
