@@ -12,6 +12,9 @@ namespace {
 using trace::Name;
 namespace tc = trace;
 
+// a pad touches the object above this true normal force [N]
+constexpr double kTouchForce = 1e-3;
+
 double GeodesicAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
 }
@@ -109,7 +112,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
   }
   int touching = 0;
   for (Finger f : kAllFingers)
-    if (force_true_[Index(f)] >= 0 && r[force_true_[Index(f)]] > 1e-3) ++touching;
+    if (force_true_[Index(f)] >= 0 && r[force_true_[Index(f)]] > kTouchForce) ++touching;
   if (released_ && !dropped_) {
     max_disp_ = std::max(max_disp_, (pos - release_pos_).norm());
     const double fall = release_pos_.z() - pos.z();
@@ -199,6 +202,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
     } else if (role == static_cast<int>(FingerRole::kExplore) && r[force_des_[i]] > 0) {
       explore_sq_[i] += err * err;
       ++explore_n_[i];
+      if (r[force_true_[i]] > kTouchForce) ++explore_touch_[i];
     }
   }
 
@@ -206,7 +210,7 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     if (point_true_[i] < 0 || force_true_[i] < 0) continue;
-    if (r[force_true_[i]] <= 1e-3) {
+    if (r[force_true_[i]] <= kTouchForce) {
       had_point_[i] = false;
       continue;
     }
@@ -293,9 +297,25 @@ MetricList MetricsAccumulator::Values() const {
       m.emplace_back(p + "grip_force_rms_error_N", rms);
       m.emplace_back(p + "grip_force_rms_error_rel", rms / (grip_des_sum_[i] / grip_n_[i]));
     }
-    if (explore_n_[i])
+    if (explore_n_[i]) {
       m.emplace_back(p + "explore_force_rms_error_N", std::sqrt(explore_sq_[i] / explore_n_[i]));
+      m.emplace_back(p + "explore_contact_fraction",
+                     static_cast<double>(explore_touch_[i]) / explore_n_[i]);
+    }
     m.emplace_back(p + "contact_travel_on_object_m", travel_[i]);
+  }
+  // every exploring finger together: the share of its exploring rows it touched the object,
+  // its true force's RMS error about the set one
+  size_t explore_n = 0, explore_touch = 0;
+  double explore_sq = 0;
+  for (int i = 0; i < kNumFingers; ++i) {
+    explore_n += explore_n_[i];
+    explore_touch += explore_touch_[i];
+    explore_sq += explore_sq_[i];
+  }
+  if (explore_n) {
+    m.emplace_back("explore.contact_fraction", static_cast<double>(explore_touch) / explore_n);
+    m.emplace_back("explore.force_rms_error_N", std::sqrt(explore_sq / explore_n));
   }
   if (cum_ >= 0) {
     // about the commanded axis over the manipulation period; null where nothing was commanded

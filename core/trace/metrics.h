@@ -99,7 +99,7 @@ class MetricsAccumulator {
   Vec3 period_start_cum_ = Vec3::Zero(), period_end_cum_ = Vec3::Zero();
   // forces
   std::array<double, kNumFingers> grip_sq_{}, grip_des_sum_{}, explore_sq_{};
-  std::array<size_t, kNumFingers> grip_n_{}, explore_n_{};
+  std::array<size_t, kNumFingers> grip_n_{}, explore_n_{}, explore_touch_{};
   // contact travel on the object surface (slip and roll), object frame
   std::array<double, kNumFingers> travel_{};
   std::array<bool, kNumFingers> had_point_{};

@@ -41,6 +41,10 @@ const std::vector<std::string> kColumns = {"time",
                                            "finger/F/force_true",
                                            "finger/M/force_true",
                                            "finger/R/force_true",
+                                           "finger/M/force_des",
+                                           "finger/M/role",
+                                           "finger/R/force_des",
+                                           "finger/R/role",
                                            "human/holding"};
 
 // one row from named values; everything else 0
@@ -217,6 +221,42 @@ TEST(Metrics, OffAxisDriftIsTheOrientationsTiltNotTheIntegratedRateOffTheAxis) {
   const MetricList v = m.Values();
   EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_max_rad"), 0.1, 2e-3);
   EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_final_rad"), 0.0, 1e-6);
+}
+
+TEST(Metrics, ExplorersTouchForAShareOfTheirExploringRowsWithAForceError) {
+  // R explores 1-2 s at 0.1 N and touches in three rows of four (a fourth at 0.5 mN is no
+  // touch); M explores 2-3 s at 0.13 N, always touching; grip rows (role 1) do not count
+  MetricsAccumulator m(kColumns);
+  int row = 0;
+  Feed(&m, 3.5, 0.002, [&row](double t, auto* v) {
+    (*v)["finger/M/role"] = (*v)["finger/R/role"] = 1;
+    (*v)["finger/M/force_des"] = (*v)["finger/R/force_des"] = 1;
+    if (t >= 1.0 && t < 2.0) {
+      (*v)["finger/R/role"] = 2, (*v)["finger/R/force_des"] = 0.1;
+      (*v)["finger/R/force_true"] = row++ % 4 == 3 ? 5e-4 : 0.1;
+    }
+    if (t >= 2.0 && t < 3.0) {
+      (*v)["finger/M/role"] = 2, (*v)["finger/M/force_des"] = 0.1;
+      (*v)["finger/M/force_true"] = 0.13;
+    }
+  });
+  const MetricList v = m.Values();
+  EXPECT_NEAR(MetricNumber(v, "fingers.R.explore_contact_fraction"), 0.75, 0.01);
+  EXPECT_NEAR(MetricNumber(v, "fingers.R.explore_force_rms_error_N"), 0.05, 1e-3);
+  EXPECT_NEAR(MetricNumber(v, "fingers.M.explore_contact_fraction"), 1.0, 1e-12);
+  EXPECT_NEAR(MetricNumber(v, "fingers.M.explore_force_rms_error_N"), 0.03, 1e-9);
+  EXPECT_TRUE(std::isnan(MetricNumber(v, "fingers.T.explore_contact_fraction")));
+  // together: half the exploring rows each
+  EXPECT_NEAR(MetricNumber(v, "explore.contact_fraction"), 0.875, 0.01);
+  EXPECT_NEAR(MetricNumber(v, "explore.force_rms_error_N"),
+              std::sqrt(0.5 * 0.05 * 0.05 + 0.5 * 0.03 * 0.03), 1e-3);
+}
+
+TEST(Metrics, NoExplorationGivesNoExplorationMetrics) {
+  MetricsAccumulator m(kColumns);
+  Feed(&m, 2.0, 0.002);
+  EXPECT_TRUE(std::isnan(MetricNumber(m.Values(), "explore.contact_fraction")));
+  EXPECT_TRUE(std::isnan(MetricNumber(m.Values(), "explore.force_rms_error_N")));
 }
 
 TEST(Metrics, NoCommandedRotationGivesNullAxisMetrics) {

@@ -2,7 +2,9 @@
 // sphere turned 2 pi about +-x, +-y, +-z and (1, 1, 0)/sqrt 2 with 0.5 cm vision noise, seeds
 // 1-5, on one gait controller configuration (scenarios/paper/gait_sphere.yaml), from ground
 // truth: no drop, >= 2 pi about the commanded axis, the axis tilted <= 0.1 rad, and the mean
-// rate over the whole 2 pi >= 0.3 rad/s about x and z, >= 0.2 rad/s about y.
+// rate over the whole 2 pi >= 0.3 rad/s about x and z, >= 0.2 rad/s about y; and contacts that
+// stay put: the exploring fingers touch the object in >= 95 % of their exploring rows and hold
+// their 0.1 N within 0.03 N RMS (metrics.json explore.*, true contact force).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,8 +46,14 @@ TEST_P(GaitMatrix, TurnsTheSphereTwoPiAboutTheCommandedAxis) {
   EXPECT_GE(m.about_axis, 2 * M_PI);
   EXPECT_LE(m.max_drift, 0.1);
   EXPECT_GE(m.rate, c.min_rate);
-  std::printf("%s seed %d: %.3f rad about the axis, drift %.3f rad, rate %.3f rad/s\n", c.name,
-              seed, m.about_axis, m.max_drift, m.rate);
+  const double touch = testing::Metric(r, "explore.contact_fraction");
+  const double force = testing::Metric(r, "explore.force_rms_error_N");
+  EXPECT_GE(touch, 0.95);
+  EXPECT_LE(force, 0.03);
+  std::printf(
+      "%s seed %d: %.3f rad about the axis, drift %.3f rad, rate %.3f rad/s, explorers touching "
+      "%.2f, force error %.3f N RMS\n",
+      c.name, seed, m.about_axis, m.max_drift, m.rate, touch, force);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sphere, GaitMatrix,
