@@ -156,7 +156,8 @@ LocalOutput LocalManipulationController::Step(
   if (object.active) {
     m_ff =
         position_planner_.LimitStep(PositionPlanner::ObjectMotion(object.previous, object.target));
-    m_fb = position_planner_.Feedback(object.estimate, object.target);
+    m_fb = position_planner_.Feedback(object.estimate, object.target, object.axis,
+                                      object.off_axis_gain);
     const Vec3 e = object.target.translation() - object.estimate.translation();
     // the inferred load: the integral (what holding the object has needed), low-passed; the
     // bound on the resultant follows it with a margin, from max_resultant up to max_force

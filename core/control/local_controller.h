@@ -84,6 +84,10 @@ struct ObjectTarget {
   Pose estimate = Pose::Identity();  // O
   Pose target = Pose::Identity();    // O'(t)
   Pose previous = Pose::Identity();  // O'(t - dt): the feedforward step is previous⁻¹ target
+  // a rotation about `axis` (unit, palm frame; zero: none): the orientation error off it is
+  // corrected with `off_axis_gain` (PositionPlanner::Feedback)
+  Vec3 axis = Vec3::Zero();
+  double off_axis_gain = 0.0;
 };
 
 struct FingerOutput {

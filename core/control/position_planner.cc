@@ -33,9 +33,18 @@ Pose PositionPlanner::Scale(const Pose& M, double kr, double kt) {
   return out;
 }
 
-Pose PositionPlanner::Feedback(const Pose& O, const Pose& O_target) const {
-  return LimitStep(
-      Scale(ObjectMotion(O, O_target), config_.rotation_gain, config_.translation_gain));
+Pose PositionPlanner::Feedback(const Pose& O, const Pose& O_target, const Vec3& axis,
+                               double off_axis_gain) const {
+  const Pose error = ObjectMotion(O, O_target);
+  Pose m = Scale(error, config_.rotation_gain, config_.translation_gain);
+  if (!axis.isZero()) {
+    // O^-1 O' is in the object frame: the axis there is O^-1 axis
+    const Vec3 a = O.linear().transpose() * axis.normalized();
+    const Vec3 e = RotationVector(error.linear());
+    const Vec3 along = a * a.dot(e);
+    m.linear() = RotationFromVector(config_.rotation_gain * along + off_axis_gain * (e - along));
+  }
+  return LimitStep(m);
 }
 
 std::vector<Vec3> PositionPlanner::Plan(const Pose& O, const Pose& O_target,

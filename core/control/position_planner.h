@@ -39,8 +39,11 @@ class PositionPlanner {
 
   // a share of M: rotation vector times kr, translation times kt
   static Pose Scale(const Pose& M, double kr, double kt);
-  // the position channel's correction this cycle: LimitStep(Scale(O^-1 O', gains))
-  Pose Feedback(const Pose& O, const Pose& O_target) const;
+  // the position channel's correction this cycle: LimitStep(Scale(O^-1 O', gains)). With a
+  // non-zero `axis` (unit, palm frame) the part of the orientation error about it keeps
+  // rotation_gain and the part off it (the axis tilting) gets `off_axis_gain` instead
+  Pose Feedback(const Pose& O, const Pose& O_target, const Vec3& axis = Vec3::Zero(),
+                double off_axis_gain = 0.0) const;
   // Δp_i = O M_limited O^-1 p_i - p_i for each contact point
   std::vector<Vec3> Plan(const Pose& O, const Pose& O_target,
                          const std::vector<Vec3>& contacts) const;

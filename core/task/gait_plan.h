@@ -57,6 +57,10 @@ struct GaitLimits {
   // instead of before (a 0.1 N explorer at 0.25 N resists a step with ~0.25 N of friction,
   // against three grip contacts at ~1.4 N) [N]
   double release_band = 0.15;
+  // ... and their orientation error off the commanded axis (the axis tilting: a regrip's push
+  // rolls the object a few degrees) is corrected with this share per cycle instead of the
+  // position planner's rotation_gain, which stays on the error about the axis; 0: rotation_gain
+  double off_axis_gain = 0.0;
 };
 
 struct GaitPlan {

@@ -79,6 +79,8 @@ ControlCommand ManipulationController::Command(const SensorFrame& frame) {
     target.estimate = ctx_.pose;
     target.target = target.previous = ctx_.reference;
   }
+  target.axis = ctx_.feedback_axis;
+  target.off_axis_gain = ctx_.off_axis_gain;
   ctx_.last = local_.Step(frame, target, assignment);
 
   ControlCommand cmd;

@@ -102,6 +102,9 @@ TEST(ControllerYaml, GaitLimitsAreCheckedWhereTheyAreWritten) {
       << e;
   const std::string r = Error(std::string(kGrasp) + "gait: {release_band: -1}\n");
   EXPECT_NE(r.find("controller.gait.release_band"), std::string::npos) << r;
+  EXPECT_EQ(Error(std::string(kGrasp) + "gait: {off_axis_gain: 0.08}\n"), "");
+  const std::string g = Error(std::string(kGrasp) + "gait: {off_axis_gain: 2}\n");
+  EXPECT_NE(g.find("controller.gait.off_axis_gain"), std::string::npos) << g;
 }
 
 }  // namespace

@@ -57,6 +57,28 @@ TEST(PositionPlanner, LimitsTheStepPerCycle) {
   EXPECT_NEAR(dp[0].norm(), (0.004 * Vec3(0, -0.03, 0) + Vec3(0.0005, 0, 0)).norm(), 1e-6);
 }
 
+TEST(PositionPlanner, CorrectsTheTiltOffACommandedAxisWithItsOwnGain) {
+  // the object (turned 0.5 rad about z, so its frame is not the palm's) is 0.02 rad behind
+  // about the commanded axis x and tilted 0.01 rad about y off it: the feedback keeps
+  // rotation_gain 0.01 on the error about x and corrects the tilt with the off-axis gain 0.08
+  PositionPlanner planner({1.0, 1.0, 0.01, 0.0});
+  const Pose O = Make({0.09, 0, 0.05}, 0.5, Vec3::UnitZ());
+  const Vec3 error_palm(0.02, 0.01, 0.0);  // rotation vector of O' O^-1, palm axes
+  Pose Ot = O;
+  Ot.linear() = Eigen::AngleAxisd(error_palm.norm(), error_palm.normalized()) * O.linear();
+  const auto correction = [&](const Pose& M) {
+    // the feedback M is in the object frame: its rotation vector in palm axes
+    return Vec3(O.linear() * RotationVector(M.linear()));
+  };
+  const Vec3 with_axis = correction(planner.Feedback(O, Ot, Vec3::UnitX(), 0.08));
+  EXPECT_NEAR(with_axis.x(), 0.01 * 0.02, 1e-7);
+  EXPECT_NEAR(with_axis.y(), 0.08 * 0.01, 1e-7);
+  EXPECT_NEAR(with_axis.z(), 0.0, 1e-7);
+  // without an axis every component gets rotation_gain, as before
+  const Vec3 plain = correction(planner.Feedback(O, Ot));
+  EXPECT_TRUE(plain.isApprox(0.01 * error_palm, 1e-5)) << plain.transpose();
+}
+
 TEST(ObjectMotionProfile, InterpolatesIntoSmallSteps) {
   const ObjectMotionProfile p(
       {{Vec3(0.2, 0, 0), Vec3::Zero(), 2.0}, {Vec3::Zero(), Vec3(0, 0, 0.01), 1.0}},

@@ -1,7 +1,9 @@
 // The axis x seed matrix of issue 10 (label `long`, `ctest --preset long`): the 2.5 cm, 50 g
 // sphere turned 2 pi about +-x, +-y, +-z and (1, 1, 0)/sqrt 2 with 0.5 cm vision noise, seeds
 // 1-5, on one gait controller configuration (scenarios/paper/gait_sphere.yaml), from ground
-// truth: no drop, >= 2 pi about the commanded axis, the axis tilted <= 0.1 rad, and the mean
+// truth: no drop, >= 2 pi about the commanded axis, the axis tilted <= 0.1 rad over the gait
+// (from its first action, as rotation.off_axis_max_rad; the roll the hand-over leaves before it
+// is printed, not asserted: it belongs to the grasp, not to the gait), and the mean
 // rate over the whole 2 pi >= 0.3 rad/s about x and z, >= 0.2 rad/s about y; and contacts that
 // stay put: the exploring fingers touch the object in >= 95 % of their exploring rows and hold
 // their 0.1 N within 0.03 N RMS (metrics.json explore.*, true contact force).
@@ -51,9 +53,9 @@ TEST_P(GaitMatrix, TurnsTheSphereTwoPiAboutTheCommandedAxis) {
   EXPECT_GE(touch, 0.95);
   EXPECT_LE(force, 0.03);
   std::printf(
-      "%s seed %d: %.3f rad about the axis, drift %.3f rad, rate %.3f rad/s, explorers touching "
-      "%.2f, force error %.3f N RMS\n",
-      c.name, seed, m.about_axis, m.max_drift, m.rate, touch, force);
+      "%s seed %d: %.3f rad about the axis, drift %.3f rad (hand-over roll %.3f), rate %.3f "
+      "rad/s, explorers touching %.2f, force error %.3f N RMS\n",
+      c.name, seed, m.about_axis, m.max_drift, m.handover_tilt, m.rate, touch, force);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sphere, GaitMatrix,
