@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/control/moment_balance.h"
+
 namespace inhand {
 
 LocalManipulationController::LocalManipulationController(const HandModel& model,
@@ -33,6 +35,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
     contact_[i] = tip_[i];
     normal_[i] = direction_[i] = Vec3::Zero();
     contact_time_[i] = -1e300;
+    planned_force_[i] = 0.0;
   }
 }
 
@@ -138,6 +141,26 @@ ForcePlan LocalManipulationController::PlanForces(
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
   }
+  if (config_.normal_directions && config_.balance_moments) {
+    // the normal forces the last plan pressed with (a new contact: the grip level)
+    std::vector<BalanceContact> balance(contacts.size());
+    for (Finger f : kAllFingers) {
+      const int i = Index(f), k = (*slot)[i];
+      if (k < 0) continue;
+      const PlannedContact& c = contacts[k];
+      balance[k].point = c.point;
+      balance[k].normal = c.direction;
+      balance[k].adjustable = c.fixed_force < 0;
+      balance[k].force = c.fixed_force >= 0      ? c.fixed_force
+                         : planned_force_[i] > 0 ? planned_force_[i]
+                                                 : config_.force.grip_force;
+    }
+    const std::vector<Vec3> u =
+        BalanceMoments(balance, estimator_.pose().translation(),
+                       config_.force.mu_min / config_.force.friction_margin);
+    for (std::size_t k = 0; k < contacts.size(); ++k)
+      if (balance[k].adjustable) contacts[k].direction = u[k];
+  }
   return force_planner_.Plan(contacts, resultant);
 }
 
@@ -199,6 +222,7 @@ LocalOutput LocalManipulationController::Step(
       u = out.plan.direction[slot[i]];
       f_des = out.plan.magnitude[slot[i]];
     }
+    planned_force_[i] = slot[i] >= 0 && out.plan.valid ? f_des : 0.0;
     if (a.law == PrimitiveKind::kHybrid) {
       if (!normal_[i].isZero()) u = normal_[i];
       f_des = a.force;

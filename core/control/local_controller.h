@@ -68,6 +68,10 @@ struct LocalControllerConfig {
   double normal_filter = 0.2;      // EMA weight of a new contact-normal sample per tick [-]
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
+  // with normal directions: tilt them inside the assumed friction cone (force.mu_min /
+  // force.friction_margin) so the grip has no moment about the object centre estimate
+  // (core/control/moment_balance.h: flat faces, edges, cylinders)
+  bool balance_moments = false;
   double max_lost_time = 0.5;  // a lost contact's last point stays in the force plan [s]
 };
 
@@ -160,6 +164,7 @@ class LocalManipulationController {
   std::array<PrimitiveKind, kNumFingers> law_{};
   std::array<Vec3, kNumFingers> tip_{}, contact_{}, normal_{}, direction_{};
   std::array<double, kNumFingers> contact_time_{};
+  std::array<double, kNumFingers> planned_force_{};  // last plan's magnitude per finger [N]
   Vec3 resultant_integral_ = Vec3::Zero();
   Vec3 load_ = Vec3::Zero();  // the inferred load L
   // load take-up: last tick's tips of the grip fingers in contact, the displacement each was

@@ -5,6 +5,10 @@ controller:
   type: manipulation
   grip_force: 1.0            # mean planned grip force [N]
   force_direction: normal    # along the tip-geometry contact normal (centroid: the paper's)
+  # the normals tilted inside the assumed cone (mu_min / friction_margin) so the grip has no
+  # moment about the object centre (core/control/moment_balance.h): on flat faces the normals
+  # do not meet (box, capsule along x: RMS 0.026 / 0.037 rad without, 0.0025 / 0.0034 with)
+  moment_balance: true
   force_regularization: 0.01
   # grip law (core/control/force_planner.h, G1-G2): the friction coefficient assumed for any
   # object, the margin on its cone, the most a finger is asked to press [N]
