@@ -71,6 +71,17 @@ struct TactileReading {
   double force = 0.0;         // normal force magnitude [N]
 };
 
+// one finger's link skin: the tactile sensing of the finger's links other than the fingertip pad
+// (its phalanges and the back of the distal link), as a tactile skin over them gives: a contact
+// flag, the sum of the normal forces there and which link touches (0 nearest the palm; the one
+// nearest the palm where several do), no contact point. A finger link touching the object is a
+// fault of the grasp (the planner reacts to it), never a contact the grasp force relies on.
+struct LinkTactileReading {
+  bool in_contact = false;
+  double force = 0.0;  // normal force magnitude over the finger's links [N]
+  int link = -1;       // 0..kJointsPerFinger-1, -1 without contact
+};
+
 // "vision": a noisy estimate of the object pose in the palm frame, refreshed at the vision rate
 struct PoseEstimate {
   bool valid = false;
@@ -86,6 +97,7 @@ struct SensorFrame {
   double t = 0.0;                       // [s]
   JointVector q = JointVector::Zero();  // measured joint angles [rad]
   std::array<TactileReading, kNumFingers> tactile{};
+  std::array<LinkTactileReading, kNumFingers> link_tactile{};
   PoseEstimate object;
 };
 

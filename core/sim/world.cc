@@ -1,5 +1,6 @@
 #include "core/sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -77,8 +78,21 @@ void World::Init() {
   const int free_joint = m->body_jntadr[object_body_];
   object_qpos_ = m->jnt_qposadr[free_joint];
   object_qvel_ = m->jnt_dofadr[free_joint];
+  finger_of_body_.assign(m->nbody, -1);
+  link_of_body_.assign(m->nbody, -1);
+  const int palm = Id(m, mjOBJ_BODY, SceneNames::kPalmBody);
   for (Finger f : kAllFingers) {
     pad_geom_[Index(f)] = Id(m, mjOBJ_GEOM, SceneNames::TipPad(f));
+    // the finger's bodies: from its tip up to the palm
+    std::vector<int> chain;
+    for (int b = Id(m, mjOBJ_BODY, SceneNames::TipBody(f)); b > 0 && b != palm;
+         b = m->body_parentid[b])
+      chain.push_back(b);
+    for (size_t k = 0; k < chain.size(); ++k) {
+      const int b = chain[chain.size() - 1 - k];
+      finger_of_body_[b] = Index(f);
+      link_of_body_[b] = std::min(static_cast<int>(k), kJointsPerFinger - 1);
+    }
     for (int j = 0; j < kJointsPerFinger; ++j) {
       const int k = Index(f) * kJointsPerFinger + j;
       joint_qpos_[k] = m->jnt_qposadr[Id(m, mjOBJ_JOINT, SceneNames::Joint(f, j))];
@@ -203,7 +217,14 @@ GroundTruth World::Truth() const {
       t.point += fn * Vec3(c.pos[0], c.pos[1], c.pos[2]);
       t.force += fn;
     }
-    if (!pad && m->geom_bodyid[other] != 0) g.other_contacts++;
+    if (pad || m->geom_bodyid[other] == 0) continue;
+    g.other_contacts++;
+    const int b = m->geom_bodyid[other];
+    if (finger_of_body_[b] < 0) continue;
+    LinkTactileReading& l = g.links[finger_of_body_[b]];
+    l.in_contact = true;
+    l.force += fn;
+    l.link = l.link < 0 ? link_of_body_[b] : std::min(l.link, link_of_body_[b]);
   }
   for (PadTruth& t : g.pads) {
     if (t.force > 1e-12) t.point /= t.force;
@@ -216,6 +237,11 @@ SensorFrame World::Sense(const GroundTruth& g) {
   SensorFrame s;
   s.t = g.t;
   for (int k = 0; k < kNumJoints; ++k) s.q[k] = g.q[k] + n.joint_sigma * normal_(rng_);
+  // the link skin: noise-free (no draw, so the other readings' noise is unchanged), the pads'
+  // threshold
+  for (int p = 0; p < kNumFingers; ++p) {
+    if (g.links[p].force > scenario_.hand.tactile_threshold) s.link_tactile[p] = g.links[p];
+  }
   for (int p = 0; p < kNumFingers; ++p) {
     const PadTruth& t = g.pads[p];
     TactileReading& r = s.tactile[p];

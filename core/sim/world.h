@@ -61,6 +61,8 @@ struct GroundTruth {
   Vec3 linear_velocity = Vec3::Zero();   // world [m/s]
   Vec3 angular_velocity = Vec3::Zero();  // world [rad/s]
   std::array<PadTruth, kNumFingers> pads{};
+  // per finger, the object against its links other than the pad (the link skin's reading)
+  std::array<LinkTactileReading, kNumFingers> links{};
   int other_contacts = 0;              // object against hand geoms that are not fingertip pads
   std::vector<ContactTruth> contacts;  // every contact of the object (the pads' ones too)
   JointVector q = JointVector::Zero();
@@ -99,6 +101,8 @@ class World {
   DataPtr data_;
   int object_body_ = -1, object_geom_ = -1, object_qpos_ = -1, object_qvel_ = -1, weld_ = -1;
   std::array<int, kNumFingers> pad_geom_{};
+  // per body: the finger it is a link of and which link (0 nearest the palm); -1 elsewhere
+  std::vector<int> finger_of_body_, link_of_body_;
   std::array<int, kNumJoints> joint_qpos_{}, actuator_{};
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

@@ -89,6 +89,8 @@ void GaitExecutor::Start(TaskContext* ctx, const RegraspTask& s, const GaitPlan&
       ctx->off_axis_gain = ctx->config->gait.off_axis_gain;
     }
   }
+  link_since_.fill(-1.0);
+  link_fault_.fill(false);
   regrasp_ = RegraspPlanner(rc);
   regrasp_.Start();
   StartAction(ctx, frame);
@@ -112,6 +114,7 @@ bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
     // task, so the plan's final state is a state the hand was in, not just a label
     return frame.t - action_t_ >= s.final_hold;
   }
+  ReactToLinkContacts(ctx, frame);
   const RegraspAction& a = regrasp_.action();
   RegraspEvents e;
   if (a.explorer >= 0) {
@@ -140,6 +143,20 @@ bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
   }
   StartAction(ctx, frame);
   return false;
+}
+
+void GaitExecutor::ReactToLinkContacts(TaskContext* ctx, const SensorFrame& frame) {
+  for (int i = 0; i < kNumFingers; ++i) {
+    if (!frame.link_tactile[i].in_contact) {
+      link_since_[i] = -1.0;
+      link_fault_[i] = false;
+      continue;
+    }
+    if (link_since_[i] < 0) link_since_[i] = frame.t;
+    if (link_fault_[i] || frame.t - link_since_[i] < ctx->config->gait.link_fault_time) continue;
+    link_fault_[i] = true;  // once per touch
+    regrasp_.React(i);
+  }
 }
 
 void GaitExecutor::AdaptStepDuration(const TaskContext& ctx, double t) {

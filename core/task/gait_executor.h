@@ -53,6 +53,9 @@ class GaitExecutor {
   void StartAction(TaskContext* ctx, const SensorFrame& frame);
   // rotate tasks: the next rotation steps shortened by what the last period waited
   void AdaptStepDuration(const TaskContext& ctx, double t);
+  // a finger whose link skin has sensed the object for link_fault_time is a fault: the planner
+  // gives it an exploration period after the running one (RegraspPlanner::React)
+  void ReactToLinkContacts(TaskContext* ctx, const SensorFrame& frame);
 
   const RegraspTask* spec_ = nullptr;
   GaitPlan gait_;
@@ -63,6 +66,9 @@ class GaitExecutor {
   std::array<Vec3, kNumFingers> comfortable_{};  // palm frame, this gait task
   double step_duration_ = 1.0;
   double action_t_ = 0.0, period_start_ = 0.0, overhead_ = -1.0;  // [s]; overhead < 0: none yet
+  // since when each finger's link skin senses the object, and whether that was reacted to
+  std::array<double, kNumFingers> link_since_{};
+  std::array<bool, kNumFingers> link_fault_{};
 };
 
 }  // namespace inhand

@@ -61,6 +61,11 @@ struct GaitLimits {
   // rolls the object a few degrees) is corrected with this share per cycle instead of the
   // position planner's rotation_gain, which stays on the error about the axis; 0: rotation_gain
   double off_axis_gain = 0.0;
+  // a finger link (not its pad) touching the object this long, by the link skin
+  // (SensorFrame::link_tactile), is a fault the regrasp planner reacts to
+  // (RegraspPlanner::React) [s]. Brief touches are not: at 0.02-0.1 s the added periods
+  // dropped large_scale_cylinder_x_noisy seed 4, which holds when they are left alone
+  double link_fault_time = 0.2;
 };
 
 struct GaitPlan {

@@ -21,6 +21,11 @@ RegraspAction Make(int id, std::string_view name, ActionKind kind, RegraspState 
   return a;
 }
 
+// the actions of one period by its explorer (canonical finger order T, F, M, R): exploration,
+// rotation, grip
+constexpr std::array<std::array<int, 3>, kNumFingers> kPeriod = {
+    {{13, 11, 12}, {10, 8, 9}, {7, 5, 6}, {4, 2, 3}}};
+
 }  // namespace
 
 const std::array<RegraspAction, 13>& RegraspActions() {
@@ -62,13 +67,10 @@ int ExplorerOf(RegraspState state) {
 
 void RegraspPlanner::Start() {
   plan_.clear();
-  // per period, by its explorer (canonical finger order T, F, M, R): (A1), exploration,
-  // rotation, grip
-  constexpr std::array<std::array<int, 3>, kNumFingers> kSteps = {
-      {{13, 11, 12}, {10, 8, 9}, {7, 5, 6}, {4, 2, 3}}};
+  // per period: (A1), exploration, rotation, grip
   const int periods = config_.periods > 0 ? config_.periods : kNumFingers * config_.cycles;
   for (int k = 0; k < periods; ++k) {
-    const auto& s = kSteps[config_.order[k % kNumFingers]];
+    const auto& s = kPeriod[config_.order[k % kNumFingers]];
     if (config_.rotate_in_s1) plan_.push_back(1);
     plan_.insert(plan_.end(), s.begin(), s.end());
   }
@@ -76,6 +78,27 @@ void RegraspPlanner::Start() {
   state_ = RegraspState::kS1;
   visited_ = {RegraspState::kS1};
   done_ = plan_.empty();
+  reactions_ = 0;
+  periods_done_ = 0;
+  next_reaction_.fill(0);
+}
+
+bool RegraspPlanner::React(int finger) {
+  if (done_ || finger < 0 || finger >= kNumFingers) return false;
+  if (periods_done_ < next_reaction_[finger]) return false;  // once per cycle
+  // the running period's explorer has just moved (or moves) to its comfortable contact
+  if (action().explorer == finger) return false;
+  // the running period ends with its grip (S1), or with A1
+  size_t end = step_;
+  while (end + 1 < plan_.size() && RegraspActions()[plan_[end] - 1].kind != ActionKind::kGrip &&
+         plan_[end] != 1)
+    ++end;
+  const auto& period = kPeriod[finger];
+  if (end + 1 < plan_.size() && plan_[end + 1] == period[0]) return false;  // next anyway
+  plan_.insert(plan_.begin() + static_cast<std::ptrdiff_t>(end + 1), period.begin(), period.end());
+  next_reaction_[finger] = periods_done_ + kNumFingers;
+  ++reactions_;
+  return true;
 }
 
 bool RegraspPlanner::Update(const RegraspEvents& e) {
@@ -94,6 +117,7 @@ bool RegraspPlanner::Update(const RegraspEvents& e) {
       break;
   }
   if (!guard) return false;
+  if (a.kind == ActionKind::kGrip) ++periods_done_;
   if (a.output != state_) visited_.push_back(a.output);
   state_ = a.output;
   if (++step_ >= plan_.size()) {

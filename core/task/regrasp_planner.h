@@ -70,11 +70,29 @@ class RegraspPlanner {
   // the action ids of one full plan, in order
   const std::vector<int>& plan() const { return plan_; }
 
+  // a link of `finger` (not its pad) touches the object: a fault of the grasp. The finger gets
+  // an exploration period (it lets go, slides back to its comfortable contact while the others
+  // rotate, grips again) right after the running period (in S1, the first state from which it
+  // may explore), so it leaves the posture that made its link touch; the plan goes on after
+  // it. Cutting the running period short instead (its rotation ended where it was) thrashed:
+  // the cut rotations left the grasp mid-step and brief touches followed one another
+  // (large_scale_cylinder_x_noisy seed 4: stuck in auto-replan). Nothing is added for the
+  // running period's explorer (it is moving to its comfortable contact), for a finger whose
+  // period is next anyway, or more than once per cycle (four periods) for one finger, so a
+  // link that keeps touching cannot hold the plan up. true when a period was added.
+  bool React(int finger);
+  // the periods React added so far
+  int reactions() const { return reactions_; }
+
  private:
   RegraspConfig config_;
   std::vector<int> plan_;
   std::vector<RegraspState> visited_;
   size_t step_ = 0;
+  int reactions_ = 0;
+  int periods_done_ = 0;  // grips done
+  // per finger, the periods_done_ from which React may add a period again
+  std::array<int, kNumFingers> next_reaction_{};
   RegraspState state_ = RegraspState::kS1;
   bool done_ = false;
 };

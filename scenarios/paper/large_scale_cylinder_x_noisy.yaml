@@ -1,4 +1,5 @@
-# As large_scale_cylinder_x.yaml with Gaussian vision position noise, sigma 0.5 cm (seeded).
+# As large_scale_cylinder_x.yaml (the paper's 9 cm cylinder) with Gaussian vision position
+# noise, sigma 0.5 cm (seeded).
 # Acceptance (ground truth): cumulative rotation about x >= pi, no drop.
 include: large_scale_cylinder_x.yaml
 name: large_scale_cylinder_x_noisy

@@ -134,6 +134,51 @@ TEST(RegraspPlanner, ExplorationAndRotationGuardsAndTheirTimeouts) {
   EXPECT_EQ(p.state(), RegraspState::kS2);  // still S2 until R grips
 }
 
+// a finger link touching the object (issue 10, item 4): the planner gives that finger an
+// exploration period right after the running one and goes on with its plan after it
+TEST(RegraspPlanner, ALinkContactGivesThatFingerTheNextExplorationPeriod) {
+  constexpr int T = 0, F = 1, M = 2, R = 3;
+  RegraspPlanner p({1, false});
+  p.Start();
+  ASSERT_EQ(p.action().id, 4);  // A4 R Exploration
+  EXPECT_FALSE(p.React(R));     // the explorer itself
+  EXPECT_FALSE(p.React(M));     // M's period is next anyway
+  // during R's exploration F's link touches: F's period follows R's
+  EXPECT_TRUE(p.React(F));
+  EXPECT_FALSE(p.React(F));  // already next
+  ASSERT_TRUE(p.Update(All()));
+  ASSERT_EQ(p.action().id, 2);  // A2 TFM Rotate: R's period goes on
+  // during that rotation T's link touches too: after R's grip, F's period is next, so T's
+  // comes first (the latest fault first), then F's
+  EXPECT_TRUE(p.React(T));
+  std::vector<int> rest;
+  while (!p.done()) {
+    EXPECT_EQ(p.action().entry, p.state()) << p.action().name;
+    rest.push_back(p.action().id);
+    ASSERT_TRUE(p.Update(All()));
+  }
+  EXPECT_EQ(rest, (std::vector<int>{2, 3, 13, 11, 12, 10, 8, 9, 7, 5, 6, 10, 8, 9, 13, 11, 12}));
+  EXPECT_EQ(p.reactions(), 2);
+  EXPECT_EQ(Names(p.visited()), "S1 S2 S1 S5 S1 S4 S1 S3 S1 S4 S1 S5 S1");
+  EXPECT_FALSE(p.React(F));  // done
+}
+
+TEST(RegraspPlanner, ALinkThatKeepsTouchingGetsOnePeriodPerCycle) {
+  constexpr int F = 1;
+  RegraspPlanner p({1, false});
+  p.Start();
+  int added = 0, actions = 0;
+  while (!p.done()) {
+    added += p.React(F);  // F's link touches all the time
+    ASSERT_TRUE(p.Update(All()));
+    ++actions;
+  }
+  // R, F (added), M, F, T, F (added: four periods after the first)
+  EXPECT_EQ(added, 2);
+  EXPECT_EQ(actions, 18);
+  EXPECT_EQ(Names(p.visited()), "S1 S2 S1 S4 S1 S3 S1 S4 S1 S5 S1 S4 S1");
+}
+
 TEST(RegraspPlanner, ExplorerOfEachState) {
   EXPECT_EQ(ExplorerOf(RegraspState::kS1), -1);
   EXPECT_EQ(ExplorerOf(RegraspState::kS2), Index(Finger::kRing));

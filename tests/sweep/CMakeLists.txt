@@ -26,3 +26,9 @@ set_tests_properties(sweep_bench PROPERTIES LABELS "long;bench;sweep" TIMEOUT 18
 add_test(NAME object_matrix
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
 set_tests_properties(object_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE)
+
+# the gait object matrix of issue 10, every row asserted (a few minutes; label long)
+add_test(NAME gait_object_matrix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gait_object_matrix_test.sh ${sweep_args})
+set_tests_properties(gait_object_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800
+  RUN_SERIAL TRUE)
