@@ -6,18 +6,9 @@
 # not dropped, at least 2 pi about the commanded axis. Prints every row.
 #   tests/sweep/gait_object_matrix_test.sh path/to/inhand SOURCE_DIR [-j N]
 set -euo pipefail
-bin="$1"
-root="$2"
-shift 2
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-"$bin" sweep "$root/scenarios/sweeps/gait_object_matrix.yaml" -q --out "$tmp/m" -j 2 "$@" \
-  >/dev/null || true  # a dropped case exits 1: the rows below say which
-csv="$tmp/m/summary.csv"
-[ -f "$csv" ] || { echo "the sweep wrote no summary.csv" >&2; exit 1; }
-awk -F, '
-  NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-  function num(name) { v = $col[name]; return (v == "" || v == "null") ? "" : v + 0 }
+. "$(dirname "$0")/matrix_lib.sh"
+run_matrix gait_object_matrix "$@"
+awk -F, "$rows_awk"'
   {
     about = num("rotation.about_axis_rad"); rate = num("rotation.rate_about_axis_rad_per_s")
     why = ""

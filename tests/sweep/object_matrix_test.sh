@@ -5,18 +5,9 @@
 # the worst finger's grip-force RMS error <= 20 % of its desired force. Prints every row.
 #   tests/sweep/object_matrix_test.sh path/to/inhand SOURCE_DIR [-j N]
 set -euo pipefail
-bin="$1"
-root="$2"
-shift 2
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-"$bin" sweep "$root/scenarios/sweeps/local_object_matrix.yaml" -q --out "$tmp/m" -j 2 "$@" \
-  >/dev/null || true  # a dropped case exits 1: the rows below say which
-csv="$tmp/m/summary.csv"
-[ -f "$csv" ] || { echo "the sweep wrote no summary.csv" >&2; exit 1; }
-awk -F, '
-  NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-  function num(name) { v = $col[name]; return (v == "" || v == "null") ? "" : v + 0 }
+. "$(dirname "$0")/matrix_lib.sh"
+run_matrix local_object_matrix "$@"
+awk -F, "$rows_awk"'
   {
     noisy = col["noise"] && $col["noise"] != ""
     rms = num("orientation.rms_error_rad"); fin = num("orientation.final_error_rad")
