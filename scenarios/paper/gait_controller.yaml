@@ -61,12 +61,11 @@ controller:
   # rotate tasks: the guards (explorer let go, re-grip settled) hold 0.03 s (the forces settle
   # within ~0.03 s of a switch, gait_sphere traces), and the others turn once the explorer is
   # within 0.15 N of its 0.1 N (core/task/gait_plan.h, GaitLimits)
-  # and the orientation error OFF the commanded axis (a regrip's push rolls the object a few
-  # degrees) is corrected with 0.07 per cycle instead of rotation_gain's 0.01, the error about
-  # the axis keeps 0.01. Axis matrix (7 axes x seeds 1-5), tilt off the axis over 2 pi: <= 0.099
-  # rad at 0.07 (+z 0.17 at 0.01); 0.06: one +z seed 0.105; 0.04 and 0.08: xy seed 2 drops
-  # after a link touches near the end
-  gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0.07}
+  # gait.off_axis_gain (0: off) would correct the orientation error OFF the commanded axis (a
+  # regrip's push rolls the object a few degrees) faster than rotation_gain's 0.01. At 0.07 the
+  # sphere's axis matrix tilts <= 0.099 rad (+z 0.17 without), but the 150 g sphere and the
+  # ellipsoid then drop (at 0.04 too) and the 9 cm cylinder drops at noise seed 4: left off
+  gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0}
   ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
   convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
   grasp:

@@ -244,8 +244,8 @@ TEST(GaitAcceptance, RotateTaskTurnsTheSphereAboutMinusX) {
   const auto m = testing::MeasureRotation(dir + "/trace.csv", Eigen::Vector3d(-1, 0, 0));
   EXPECT_GE(m.about_axis, 2 * M_PI);
   EXPECT_GT(m.full_turn, 0);
-  // the axis stays put: the tilt off it over the gait (from the first action) is corrected with
-  // gait.off_axis_gain (0.071 rad at 0.07; 0.091 with rotation_gain's 0.01 alone)
+  // the axis stays put: the tilt off it over the gait (from the first action) stays within
+  // issue 10's 0.1 rad (0.091 rad)
   EXPECT_LE(m.max_drift, 0.1);
   // the finger order about -x is the paper's reversed: R, T, F, M (S2 S5 S4 S3)
   EXPECT_EQ(r.state_sequence.substr(0, 26), "S1 S2 S1 S5 S1 S4 S1 S3 S1");
