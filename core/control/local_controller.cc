@@ -97,8 +97,9 @@ void LocalManipulationController::UpdateVelocity(
   // do: a tip in sticking contact moves with the object, so its displacement less the one it
   // was commanded (the planned object motion at its contact, eq. 2) is the object's motion
   // nobody asked for (a released weight sagging, a push; and a correction of the pose error,
-  // which the damping then slows down like a D term on that error)
-  if (dt <= 0) return;
+  // which the damping then slows down like a D term on that error); v is only read by that
+  // damping, so without it (resultant_d 0, the default) nothing is computed
+  if (dt <= 0 || config_.resultant_d <= 0) return;
   Vec3 sum = Vec3::Zero();
   int n = 0;
   for (int i = 0; i < kNumFingers; ++i) {

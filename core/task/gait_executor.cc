@@ -84,10 +84,7 @@ void GaitExecutor::Start(TaskContext* ctx, const RegraspTask& s, const GaitPlan&
   if (s.rotate) {
     ctx->convergence.dwell = ctx->config->gait.guard_dwell;
     ctx->convergence.release_band = ctx->config->gait.release_band;
-    if (gait_.valid && ctx->config->gait.off_axis_gain > 0) {
-      ctx->feedback_axis = gait_.axis;
-      ctx->off_axis_gain = ctx->config->gait.off_axis_gain;
-    }
+    if (gait_.valid && ctx->config->gait.off_axis_gain > 0) ctx->feedback_axis = gait_.axis;
   }
   link_since_.fill(-1.0);
   link_fault_.fill(false);

@@ -56,10 +56,9 @@ struct TaskContext {
   const ManipulationConfig* config;
   std::array<FingerState, kNumFingers> finger;
   ConvergenceConfig convergence;  // the running task's (a rotate task's guards dwell shorter)
-  // the running rotate task's axis (palm frame; zero: none) and the gain its orientation error
-  // off that axis is corrected with (ObjectTarget)
+  // the running rotate task's axis (palm frame; zero: none): its orientation error off that
+  // axis is corrected with config->gait.off_axis_gain (ObjectTarget)
   Vec3 feedback_axis = Vec3::Zero();
-  double off_axis_gain = 0.0;
   // vision fused with the grip contacts
   Pose pose = Pose::Identity();
   bool has_pose = false;
