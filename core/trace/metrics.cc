@@ -14,6 +14,9 @@ namespace tc = trace;
 
 // a pad touches the object above this true normal force [N]
 constexpr double kTouchForce = 1e-3;
+// an explorer's force has settled once it first comes this close to the set one [N] (the
+// band of issue 10's acceptance)
+constexpr double kSettleBand = 0.03;
 
 double GeodesicAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
@@ -202,8 +205,29 @@ void MetricsAccumulator::Add(const std::vector<double>& r) {
     } else if (role == static_cast<int>(FingerRole::kExplore) && r[force_des_[i]] > 0) {
       explore_sq_[i] += err * err;
       ++explore_n_[i];
-      if (r[force_true_[i]] > kTouchForce) ++explore_touch_[i];
+      const bool touch = r[force_true_[i]] > kTouchForce;
+      if (touch) ++explore_touch_[i];
+      if (!exploring_[i]) {
+        exploring_[i] = true;
+        settled_[i] = false;
+        episode_start_[i] = t;
+        ++episodes_;
+      }
+      episode_last_[i] = t;
+      if (!settled_[i] && std::abs(err) <= kSettleBand) {
+        settled_[i] = true;
+        settle_sum_ += t - episode_start_[i];
+      }
+      if (settled_[i]) {
+        settled_sq_[i] += err * err;
+        ++settled_n_[i];
+        if (touch) ++settled_touch_[i];
+      }
+      continue;
     }
+    // an episode that never settled: all of it was release
+    if (exploring_[i] && !settled_[i]) settle_sum_ += episode_last_[i] - episode_start_[i];
+    exploring_[i] = false;
   }
 
   // contact travel on the object, in the object frame
@@ -316,6 +340,24 @@ MetricList MetricsAccumulator::Values() const {
   if (explore_n) {
     m.emplace_back("explore.contact_fraction", static_cast<double>(explore_touch) / explore_n);
     m.emplace_back("explore.force_rms_error_N", std::sqrt(explore_sq / explore_n));
+    // the release from the grip force against the rest (sliding, dwell): which of the two the
+    // error comes from
+    double settle = settle_sum_;
+    size_t settled_n = 0, settled_touch = 0;
+    double settled_sq = 0;
+    for (int i = 0; i < kNumFingers; ++i) {
+      if (exploring_[i] && !settled_[i]) settle += episode_last_[i] - episode_start_[i];
+      settled_n += settled_n_[i];
+      settled_touch += settled_touch_[i];
+      settled_sq += settled_sq_[i];
+    }
+    m.emplace_back("explore.settle_time_s", settle / static_cast<double>(episodes_));
+    m.emplace_back("explore.settled_contact_fraction",
+                   settled_n ? MetricValue(static_cast<double>(settled_touch) / settled_n)
+                             : MetricValue(nullptr));
+    m.emplace_back(
+        "explore.settled_force_rms_error_N",
+        settled_n ? MetricValue(std::sqrt(settled_sq / settled_n)) : MetricValue(nullptr));
   }
   if (cum_ >= 0) {
     // about the commanded axis over the manipulation period; null where nothing was commanded

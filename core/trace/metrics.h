@@ -100,6 +100,13 @@ class MetricsAccumulator {
   // forces
   std::array<double, kNumFingers> grip_sq_{}, grip_des_sum_{}, explore_sq_{};
   std::array<size_t, kNumFingers> grip_n_{}, explore_n_{}, explore_touch_{};
+  // explore episodes (contiguous explore-role rows of a finger): the release part until the
+  // true force first comes within kSettleBand of the set one, then the settled part
+  std::array<bool, kNumFingers> exploring_{}, settled_{};
+  std::array<double, kNumFingers> episode_start_{}, episode_last_{}, settled_sq_{};
+  std::array<size_t, kNumFingers> settled_n_{}, settled_touch_{};
+  size_t episodes_ = 0;
+  double settle_sum_ = 0;  // of the episodes closed so far [s]
   // contact travel on the object surface (slip and roll), object frame
   std::array<double, kNumFingers> travel_{};
   std::array<bool, kNumFingers> had_point_{};

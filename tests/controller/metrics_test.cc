@@ -223,24 +223,29 @@ TEST(Metrics, OffAxisDriftIsTheOrientationsTiltNotTheIntegratedRateOffTheAxis) {
   EXPECT_NEAR(MetricNumber(v, "rotation.off_axis_final_rad"), 0.0, 1e-6);
 }
 
-TEST(Metrics, ExplorersTouchForAShareOfTheirExploringRowsWithAForceError) {
-  // R explores 1-2 s at 0.1 N and touches in three rows of four (a fourth at 0.5 mN is no
-  // touch); M explores 2-3 s at 0.13 N, always touching; grip rows (role 1) do not count
+// R explores 1-2 s and M 2-3 s, both at 0.1 N set, their true forces r_force(t) and m_force;
+// grip rows (role 1, 1 N) before and after, which do not count
+MetricList Explorers(const std::function<double(double)>& r_force, double m_force) {
   MetricsAccumulator m(kColumns);
-  int row = 0;
-  Feed(&m, 3.5, 0.002, [&row](double t, auto* v) {
+  Feed(&m, 3.5, 0.002, [&](double t, auto* v) {
     (*v)["finger/M/role"] = (*v)["finger/R/role"] = 1;
     (*v)["finger/M/force_des"] = (*v)["finger/R/force_des"] = 1;
     if (t >= 1.0 && t < 2.0) {
       (*v)["finger/R/role"] = 2, (*v)["finger/R/force_des"] = 0.1;
-      (*v)["finger/R/force_true"] = row++ % 4 == 3 ? 5e-4 : 0.1;
+      (*v)["finger/R/force_true"] = r_force(t);
     }
     if (t >= 2.0 && t < 3.0) {
       (*v)["finger/M/role"] = 2, (*v)["finger/M/force_des"] = 0.1;
-      (*v)["finger/M/force_true"] = 0.13;
+      (*v)["finger/M/force_true"] = m_force;
     }
   });
-  const MetricList v = m.Values();
+  return m.Values();
+}
+
+TEST(Metrics, ExplorersTouchForAShareOfTheirExploringRowsWithAForceError) {
+  // R touches in three rows of four (a fourth at 0.5 mN is no touch); M at 0.13 N, always
+  int row = 0;
+  const MetricList v = Explorers([&row](double) { return row++ % 4 == 3 ? 5e-4 : 0.1; }, 0.13);
   EXPECT_NEAR(MetricNumber(v, "fingers.R.explore_contact_fraction"), 0.75, 0.01);
   EXPECT_NEAR(MetricNumber(v, "fingers.R.explore_force_rms_error_N"), 0.05, 1e-3);
   EXPECT_NEAR(MetricNumber(v, "fingers.M.explore_contact_fraction"), 1.0, 1e-12);
@@ -250,6 +255,21 @@ TEST(Metrics, ExplorersTouchForAShareOfTheirExploringRowsWithAForceError) {
   EXPECT_NEAR(MetricNumber(v, "explore.contact_fraction"), 0.875, 0.01);
   EXPECT_NEAR(MetricNumber(v, "explore.force_rms_error_N"),
               std::sqrt(0.5 * 0.05 * 0.05 + 0.5 * 0.03 * 0.03), 1e-3);
+}
+
+TEST(Metrics, ExplorersSettleOnceTheirForceFirstComesWithinTheBand) {
+  // R is released from 1 N to 0.1 N over 0.1 s (within 0.03 N from 1.0967 s, the row at
+  // 1.098 s), then touches at 0.1 N in three rows of four; M at 0.2 N never settles (all of its
+  // 1 s counts as release)
+  int row = 0;
+  const MetricList v = Explorers(
+      [&row](double t) {
+        return t < 1.1 ? std::max(0.1, 1.0 - 9.0 * (t - 1.0)) : row++ % 4 == 3 ? 0.0 : 0.1;
+      },
+      0.2);
+  EXPECT_NEAR(MetricNumber(v, "explore.settle_time_s"), 0.5 * (0.098 + 0.998), 2e-3);
+  EXPECT_NEAR(MetricNumber(v, "explore.settled_contact_fraction"), 0.75, 0.01);
+  EXPECT_NEAR(MetricNumber(v, "explore.settled_force_rms_error_N"), 0.05, 1e-3);
 }
 
 TEST(Metrics, NoExplorationGivesNoExplorationMetrics) {

@@ -52,10 +52,15 @@ TEST_P(GaitMatrix, TurnsTheSphereTwoPiAboutTheCommandedAxis) {
   const double force = testing::Metric(r, "explore.force_rms_error_N");
   EXPECT_GE(touch, 0.95);
   EXPECT_LE(force, 0.03);
+  // where the explorers' error comes from: the release from the grip force, or after it
   std::printf(
       "%s seed %d: %.3f rad about the axis, drift %.3f rad (hand-over roll %.3f), rate %.3f "
-      "rad/s, explorers touching %.2f, force error %.3f N RMS\n",
-      c.name, seed, m.about_axis, m.max_drift, m.handover_tilt, m.rate, touch, force);
+      "rad/s, explorers touching %.2f, force error %.3f N RMS (release %.3f s, then touching "
+      "%.2f, %.3f N RMS)\n",
+      c.name, seed, m.about_axis, m.max_drift, m.handover_tilt, m.rate, touch, force,
+      testing::Metric(r, "explore.settle_time_s"),
+      testing::Metric(r, "explore.settled_contact_fraction"),
+      testing::Metric(r, "explore.settled_force_rms_error_N"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Sphere, GaitMatrix,
