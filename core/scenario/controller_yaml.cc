@@ -285,6 +285,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("release_band", &g.release_band, Range::Closed(0, 10));
     p.Visit("off_axis_gain", &g.off_axis_gain, Range::Closed(0, 1));
     p.Visit("link_fault_time", &g.link_fault_time, Range::Closed(0, 10));
+    p.Visit("grip_stall_time", &g.grip_stall_time, Range::Closed(0, 10));
     if (g.min_step > g.max_step) p.FailAt("min_step", "must not exceed max_step");
   });
   a.Map(

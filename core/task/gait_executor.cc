@@ -102,6 +102,11 @@ void GaitExecutor::StartAction(TaskContext* ctx, const SensorFrame& frame) {
   action_ = CompileAction(a, here, comfortable, ctx->config->explore_force,
                           {gait_.axis * gait_.step, Vec3::Zero(), step_duration_});
   runner_.Start(ctx, action_, frame);
+  const ManipulationConfig& c = *ctx->config;
+  grip_stall_ =
+      GripStall(c.gait.grip_stall_time, c.local.force.min_force,
+                ctx->convergence.force_tolerance_abs, ctx->convergence.explore_force_filter);
+  grip_stall_.Start(frame.t);
 }
 
 bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
@@ -127,6 +132,10 @@ bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
     // action that follows settles the force (waiting for 0.1 N to settle here cost ~0.1 s)
     if (s.rotate && a.kind == ActionKind::kRotate && p.AtGoal()) e.explorer_at_goal = true;
     e.grip_settled = ended && p.role() == FingerRole::kGrip;
+    // ... or once its force has stopped rising (a finger that cannot press the planned force)
+    if (s.rotate && a.kind == ActionKind::kGrip &&
+        grip_stall_.Update(frame.t, frame.tactile[a.explorer]))
+      e.grip_settled = true;
   }
   e.motion_done = ctx->object && ctx->object->Done();
   const double budget = s.action_timeout + (a.kind == ActionKind::kRotate ? step_duration_ : 0);
@@ -140,6 +149,22 @@ bool GaitExecutor::Step(TaskContext* ctx, const SensorFrame& frame) {
   }
   StartAction(ctx, frame);
   return false;
+}
+
+void GripStall::Start(double t) {
+  force_ = peak_ = 0.0;
+  rose_t_ = last_t_ = t;
+}
+
+bool GripStall::Update(double t, const TactileReading& tactile) {
+  const double w = filter_ > 0 ? std::min(1.0, (t - last_t_) / filter_) : 1.0;
+  last_t_ = t;
+  force_ += w * ((tactile.in_contact ? tactile.force : 0.0) - force_);
+  if (force_ > peak_ + band_) {  // risen
+    peak_ = force_;
+    rose_t_ = t;
+  }
+  return stall_ > 0 && tactile.in_contact && force_ >= min_force_ && t - rose_t_ >= stall_;
 }
 
 void GaitExecutor::ReactToLinkContacts(TaskContext* ctx, const SensorFrame& frame) {

@@ -34,6 +34,23 @@ GaitPlan PlanTaskGait(const HandModel& model, const ManipulationConfig& config,
 CTask CompileAction(const RegraspAction& a, const Vec3& here, const Vec3& comfortable,
                     double explore_force, const MotionWaypoint& step);
 
+// A re-grip that has stopped rising: the finger's sensed force, low-passed with `filter`, has
+// not risen by more than `band` above its highest value for `stall` while the finger touches
+// with at least `min_force`. A finger that cannot press with its planned force (its force
+// offset at the composite law's bound) holds as firmly as it will then.
+class GripStall {
+ public:
+  GripStall(double stall, double min_force, double band, double filter)
+      : stall_(stall), min_force_(min_force), band_(band), filter_(filter) {}
+  void Start(double t);
+  // true once stalled; @pre t >= the last call's
+  bool Update(double t, const TactileReading& tactile);
+
+ private:
+  double stall_, min_force_, band_, filter_;
+  double force_ = 0.0, peak_ = 0.0, rose_t_ = 0.0, last_t_ = 0.0;
+};
+
 class GaitExecutor {
  public:
   // plans the gait and starts the first action. `grasp_gait`: the gait the grasp was taken for
@@ -69,6 +86,8 @@ class GaitExecutor {
   // since when each finger's link skin senses the object, and whether that was reacted to
   std::array<double, kNumFingers> link_since_{};
   std::array<bool, kNumFingers> link_fault_{};
+  // a rotate task's re-grip (GaitLimits::grip_stall_time)
+  GripStall grip_stall_{0.0, 0.0, 0.0, 0.0};
 };
 
 }  // namespace inhand

@@ -66,6 +66,12 @@ struct GaitLimits {
   // (RegraspPlanner::React) [s]. Brief touches are not: at 0.02-0.1 s the added periods
   // dropped large_scale_cylinder_x_noisy seed 4, which holds when they are left alone
   double link_fault_time = 0.2;
+  // a rotate task's re-grip has settled too once the finger presses with at least the force
+  // planner's min_force and its (low-passed) force has stopped rising for this long: a finger
+  // that cannot press with the planned force (its force offset at the composite law's bound:
+  // the 9 cm cylinder's thumb at 2.3 N of 3.4) holds as firmly as it will, and waiting for the
+  // action timeout (3 s) adds nothing [s]; 0: the grip waits for the planned force
+  double grip_stall_time = 0.0;
 };
 
 struct GaitPlan {

@@ -65,7 +65,10 @@ controller:
   # regrip's push rolls the object a few degrees) faster than rotation_gain's 0.01. At 0.07 the
   # sphere's axis matrix tilts <= 0.099 rad (+z 0.17 without), but the 150 g sphere and the
   # ellipsoid then drop (at 0.04 too) and the 9 cm cylinder drops at noise seed 4: left off
-  gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0}
+  # grip_stall_time: a re-grip whose force has stopped rising for 0.2 s (at >= min_force) has
+  # settled as far as it will: large_scale_cylinder_x's thumb pressed 2.3 of its planned 3.4 N
+  # (the composite law's force offset at its bound) and A12 waited for the 3 s action timeout
+  gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0, grip_stall_time: 0.2}
   ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
   convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
   grasp:

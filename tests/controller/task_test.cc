@@ -229,6 +229,53 @@ TEST(GaitExecutor, EveryActionCompilesIntoAValidCTask) {
   EXPECT_EQ(ToString(a4.fingers[Index(Finger::kThumb)][0].primitive), "composite");
 }
 
+// a re-grip that stops rising below its planned force has settled as far as it will (the 9 cm
+// cylinder's thumb at 2.3 of 3.4 N waited 3 s for its action timeout); one still rising, one
+// below the minimum force or out of contact has not
+TEST(GripStall, StallsOnceTheForceHasStoppedRising) {
+  constexpr double kDt = 0.002, kStall = 0.2;
+  GripStall g(kStall, 0.6, 0.03, 0.03);
+  g.Start(0.0);
+  TactileReading tac{true, Vec3::Zero(), 0.0};
+  double t = 0.0, stalled_at = -1.0;
+  for (int k = 1; k <= 500 && stalled_at < 0; ++k) {
+    t = k * kDt;
+    tac.force = std::min(2.3, 10.0 * t);  // rises at 10 N/s to 2.3 N (t = 0.23 s), then flat
+    if (g.Update(t, tac)) stalled_at = t;
+  }
+  // the low-passed force stops rising ~0.03 s after the sensed one, then 0.2 s of no rise
+  EXPECT_GT(stalled_at, 0.23 + kStall);
+  EXPECT_LT(stalled_at, 0.23 + kStall + 0.1);
+
+  // rising slowly but steadily (0.5 N/s: a band of 0.03 N every 0.06 s) never stalls
+  GripStall rising(kStall, 0.6, 0.03, 0.03);
+  rising.Start(0.0);
+  bool ever = false;
+  for (int k = 1; k <= 500; ++k) {
+    tac.force = 0.8 + 0.5 * k * kDt;
+    ever = ever || rising.Update(k * kDt, tac);
+  }
+  EXPECT_FALSE(ever);
+
+  // flat but below the minimum force, or out of contact: not a grip
+  for (bool contact : {true, false}) {
+    GripStall weak(kStall, 0.6, 0.03, 0.03);
+    weak.Start(0.0);
+    TactileReading w{contact, Vec3::Zero(), contact ? 0.4 : 0.0};
+    bool any = false;
+    for (int k = 1; k <= 500; ++k) any = any || weak.Update(k * kDt, w);
+    EXPECT_FALSE(any) << "contact " << contact;
+  }
+
+  // off (stall time 0)
+  GripStall off(0.0, 0.6, 0.03, 0.03);
+  off.Start(0.0);
+  tac.force = 2.0;
+  bool any = false;
+  for (int k = 1; k <= 500; ++k) any = any || off.Update(k * kDt, tac);
+  EXPECT_FALSE(any);
+}
+
 PTask Task(PrimitiveKind primitive, Transition until, FIstate entry) {
   PTask p;
   p.primitive = primitive;

@@ -116,13 +116,26 @@ class LargeScale : public ::testing::TestWithParam<LargeScaleCase> {};
 
 TEST_P(LargeScale, TurnsTheObjectFarBeyondTheWorkspace) {
   const LargeScaleCase& c = GetParam();
-  const auto r = testing::RunPaper(c.scenario, testing::FreshDir("run"));
+  const std::string dir = testing::FreshDir("run");
+  const auto r = testing::RunPaper(c.scenario, dir);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_GE(testing::Metric(r, "rotation.cumulative_x_rad"), c.min_rotation);
   EXPECT_EQ(testing::Metric(r, "regrasp.cycles_completed"), c.cycles);
   EXPECT_GT(testing::Metric(r, "rotation.rate_about_axis_rad_per_s"), 0.05);
+  // every action ends on its guard, none waits for its timeout (2-3 s): the longest of these
+  // runs is 1.23 s (the noisy sphere's 1 s rotation steps); the cylinder's thumb re-grip (A12)
+  // once waited 3 s for a force its finger could not press (GaitLimits::grip_stall_time)
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
+  const auto& action = t.Column("task/action");
+  double longest = 0.0, since = 0.0;
+  for (size_t i = 1; i < t.rows(); ++i) {
+    if (action[i] == action[i - 1]) continue;
+    if (action[i - 1] > 0) longest = std::max(longest, t.time()[i] - since);
+    since = t.time()[i];
+  }
+  EXPECT_LT(longest, 2.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, LargeScale,
