@@ -37,6 +37,7 @@ trace::TraceRecord Record(const GroundTruth& truth, const TrueRotation& rotation
   r.cum_rot = rotation.cumulative();
   for (int i = 0; i < kNumFingers; ++i) {
     r.finger[i].force_true = truth.pads[i].force;
+    r.finger[i].force_tangential_true = truth.pads[i].friction.norm();
     r.finger[i].point_true = truth.pads[i].point;
   }
   for (int k = 0; k < kNumJoints; ++k) r.joint[k].q = truth.q[k];

@@ -207,6 +207,10 @@ GroundTruth World::Truth() const {
     const double sign = c.geom2 == object_geom_ ? 1.0 : -1.0;  // f is geom1's on geom2
     g.contacts.push_back(
         {Vec3(c.pos[0], c.pos[1], c.pos[2]), sign * Vec3(world[0], world[1], world[2])});
+    // the friction part: the contact-frame force without its normal row
+    const mjtNum tangential[3] = {0.0, f[1], f[2]};
+    mjtNum friction[3];
+    mju_rotVecMatT(friction, tangential, c.frame);
     const double fn = std::max(0.0, static_cast<double>(f[0]));
     bool pad = false;
     for (int p = 0; p < kNumFingers; ++p) {
@@ -216,6 +220,7 @@ GroundTruth World::Truth() const {
       t.contacts++;
       t.point += fn * Vec3(c.pos[0], c.pos[1], c.pos[2]);
       t.force += fn;
+      t.friction += sign * Vec3(friction[0], friction[1], friction[2]);
     }
     if (pad || m->geom_bodyid[other] == 0) continue;
     g.other_contacts++;

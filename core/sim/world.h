@@ -42,9 +42,10 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 ModelPtr CompileXml(const std::string& xml, const std::string& name = "scene.xml");
 
 struct PadTruth {
-  int contacts = 0;           // pad-object contacts
-  double force = 0.0;         // sum of their normal forces [N]
-  Vec3 point = Vec3::Zero();  // force-weighted contact point, palm frame [m]
+  int contacts = 0;              // pad-object contacts
+  double force = 0.0;            // sum of their normal forces [N]
+  Vec3 friction = Vec3::Zero();  // sum of their friction forces on the object, palm frame [N]
+  Vec3 point = Vec3::Zero();     // force-weighted contact point, palm frame [m]
 };
 
 // one contact of the object: where, and the force on the object (normal and friction)

@@ -96,6 +96,10 @@ const std::vector<ColumnGroup> kGroups = {
     {Col::kForceTrue, "force_true", k1, kFinger, "N", kTruth,
      "true normal force on the fingertip pad", nullptr,
      [](R& r, int i) { return &r.finger[i].force_true; }},
+    {Col::kForceTangentialTrue, "force_tangential_true", k1, kFinger, "N", kTruth,
+     "true friction force magnitude on the fingertip pad (tangential to its contacts): over "
+     "force_true, the share of the pad's friction cone in use (sliding at the true µ)",
+     nullptr, [](R& r, int i) { return &r.finger[i].force_tangential_true; }},
     {Col::kForceDes, "force_des", k1, kFinger, "N", kCtl, "desired normal force", nullptr,
      [](R& r, int i) { return &r.finger[i].force_des; }},
     {Col::kPoint, "point", k3, kFinger, "m", kSensor, "sensed contact point, palm frame", nullptr,

@@ -28,7 +28,8 @@ enum class Col : int {
   kObjPos, kObjQuat, kObjVel, kObjAngvel, kRelRot, kCumRot,
   kEstPos, kEstQuat, kTargetPos, kTargetQuat,
   kDesRot, kDesTrans, kMotionActive, kMotionId, kState, kAction, kPhase, kFault, kPending,
-  kContact, kForce, kForceTrue, kForceDes, kPoint, kPointTrue, kRole, kPrimitive,  // per finger
+  kContact, kForce, kForceTrue, kForceTangentialTrue, kForceDes, kPoint, kPointTrue,  // per finger
+  kRole, kPrimitive,                                                                  // per finger
   kQ, kQDes,                                                                          // per joint
   kHolding, kOtherContacts,
 };
@@ -54,7 +55,7 @@ struct TraceRecord {
   double motion_active = 0, motion_id = 0, state = 0, action = 0, phase = 0, fault = 0;
   double pending = 0;
   struct FingerColumns {
-    double contact = 0, force = 0, force_true = 0, force_des = 0;
+    double contact = 0, force = 0, force_true = 0, force_tangential_true = 0, force_des = 0;
     Vec3 point = Vec3::Zero(), point_true = Vec3::Zero();
     double role = 0, primitive = 0;
   };
