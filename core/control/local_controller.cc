@@ -117,11 +117,14 @@ void LocalManipulationController::UpdateVelocity(
 bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
   std::array<bool, kNumFingers> grip{};
   std::array<Vec3, kNumFingers> points{};
-  for (int i = 0; i < kNumFingers; ++i) {
+  std::array<Pose, kNumFingers> tips;
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
     grip[i] = law_[i] == PrimitiveKind::kComposite && frame.tactile[i].in_contact;
     points[i] = frame.tactile[i].point;
+    tips[i] = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
   }
-  return estimator_.Update(frame.object, grip, points);
+  return estimator_.Update(frame.object, grip, points, tips);
 }
 
 ForcePlan LocalManipulationController::PlanForces(

@@ -21,17 +21,26 @@ void PoseEstimator::Reset() {
   stamp_ = 0.0;
   tracking_ = 0;
   variance_.setZero();
+  innovation_.setZero();
   anchored_.fill(false);
 }
 
+Vec3 PoseEstimator::Carried(int i, const std::array<Vec3, kNumFingers>& points,
+                            const Tips* tips) const {
+  return tips ? Vec3((*tips)[i] * tip_anchor_[i]) : points[i];
+}
+
 bool PoseEstimator::Fit(const std::array<bool, kNumFingers>& use,
-                        const std::array<Vec3, kNumFingers>& points, Pose* out) const {
+                        const std::array<Vec3, kNumFingers>& points, const Tips* tips,
+                        Pose* out) const {
+  std::array<Vec3, kNumFingers> p;
   int n = 0;
   Vec3 a_mean = Vec3::Zero(), p_mean = Vec3::Zero();
   for (int i = 0; i < kNumFingers; ++i) {
     if (!use[i]) continue;
+    p[i] = Carried(i, points, tips);
     a_mean += anchor_[i];
-    p_mean += points[i];
+    p_mean += p[i];
     ++n;
   }
   if (n < std::max(1, config_.min_translation_contacts)) return false;
@@ -41,7 +50,7 @@ bool PoseEstimator::Fit(const std::array<bool, kNumFingers>& use,
   if (n >= config_.min_rotation_contacts) {
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     for (int i = 0; i < kNumFingers; ++i)
-      if (use[i]) H += (anchor_[i] - a_mean) * (points[i] - p_mean).transpose();
+      if (use[i]) H += (anchor_[i] - a_mean) * (p[i] - p_mean).transpose();
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Vec3 s = svd.singularValues();
     // contacts (nearly) on a line leave the rotation about it open: keep the rotation then
@@ -56,17 +65,49 @@ bool PoseEstimator::Fit(const std::array<bool, kNumFingers>& use,
   return true;
 }
 
-void PoseEstimator::Anchor(const std::array<bool, kNumFingers>& grip,
-                           const std::array<Vec3, kNumFingers>& points) {
-  const Pose inv = pose_.inverse();
-  for (int i = 0; i < kNumFingers; ++i) {
-    anchored_[i] = grip[i];
-    if (grip[i]) anchor_[i] = inv * points[i];
+void PoseEstimator::Anchor(int i, const Vec3& point, const Tips* tips) {
+  anchor_[i] = pose_.inverse() * point;
+  if (tips) tip_anchor_[i] = (*tips)[i].inverse() * point;
+  anchored_[i] = true;
+}
+
+void PoseEstimator::CorrectOrientation(const PoseEstimate& vision, const Vec3& sigma, double dt) {
+  // per-axis Kalman gain on the rotation vector from the estimate to vision (palm axes)
+  const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
+  const Vec3 e = err.angle() * err.axis();
+  const double d2 = config_.orientation_drift * config_.orientation_drift;
+  const double b = config_.innovation_time > 0 ? std::min(1.0, dt / config_.innovation_time) : 0;
+  const double c2 = config_.innovation_bound * config_.innovation_bound;
+  Vec3 step;
+  for (int k = 0; k < 3; ++k) {
+    double prior = variance_[k] + d2 * dt;
+    const double s2 = sigma[k] * sigma[k];
+    if (b > 0) {
+      // drift the random walk does not explain: the innovation's mean beyond its spread
+      innovation_[k] += b * (e[k] - innovation_[k]);
+      prior += std::max(0.0, innovation_[k] * innovation_[k] - c2 * b / (2 - b) * (prior + s2));
+    }
+    const double gain = s2 > 0 ? prior / (prior + s2) : 1.0;
+    variance_[k] = (1 - gain) * prior;
+    step[k] = gain * e[k];
   }
+  if (step.norm() > 0)
+    pose_.linear() =
+        Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
 }
 
 bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kNumFingers>& grip,
                            const std::array<Vec3, kNumFingers>& points) {
+  return Step(vision, grip, points, nullptr);
+}
+
+bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kNumFingers>& grip,
+                           const std::array<Vec3, kNumFingers>& points, const Tips& tips) {
+  return Step(vision, grip, points, config_.rolling ? &tips : nullptr);
+}
+
+bool PoseEstimator::Step(const PoseEstimate& vision, const std::array<bool, kNumFingers>& grip,
+                         const std::array<Vec3, kNumFingers>& points, const Tips* tips) {
   // contacts that are no longer grip contacts leave the fit
   std::array<bool, kNumFingers> use{};
   tracking_ = 0;
@@ -77,7 +118,7 @@ bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kN
   }
   if (valid_) {
     Pose fit;
-    if (Fit(use, points, &fit))
+    if (Fit(use, points, tips, &fit))
       pose_ = fit;
     else
       tracking_ = 0;
@@ -85,33 +126,24 @@ bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kN
 
   const bool fresh = vision.valid && (!valid_ || vision.stamp != stamp_);
   if (fresh) {
+    Vec3 sigma = vision.orientation_sigma;
+    for (int k = 0; k < 3; ++k)
+      if (config_.orientation_sigma[k] >= 0) sigma[k] = config_.orientation_sigma[k];
     if (!valid_) {
       pose_ = vision.pose;
-      variance_ = vision.orientation_sigma.cwiseProduct(vision.orientation_sigma);
+      variance_ = sigma.cwiseProduct(sigma);
+      innovation_.setZero();
     } else {
-      const double dt = vision.stamp - stamp_;
-      const double ap = Gain(dt, config_.position_time);
-      const double ar = Gain(dt, config_.orientation_time);
-      pose_.translation() += ap * (vision.pose.translation() - pose_.translation());
-      if (vision.orientation_sigma.isZero()) {
-        const Quat q = Quat(pose_.linear()).slerp(ar, Quat(vision.pose.linear())).normalized();
+      const double dt = std::max(0.0, vision.stamp - stamp_);
+      pose_.translation() +=
+          Gain(dt, config_.position_time) * (vision.pose.translation() - pose_.translation());
+      if (sigma.isZero()) {
+        const Quat q = Quat(pose_.linear())
+                           .slerp(Gain(dt, config_.orientation_time), Quat(vision.pose.linear()))
+                           .normalized();
         pose_.linear() = q.toRotationMatrix();
       } else {
-        // per-axis Kalman gain on the rotation vector from the estimate to vision (palm axes)
-        const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
-        const Vec3 e = err.angle() * err.axis();
-        const double d2 = config_.orientation_drift * config_.orientation_drift;
-        Vec3 step;
-        for (int k = 0; k < 3; ++k) {
-          const double prior = variance_[k] + d2 * std::max(0.0, dt);
-          const double s2 = vision.orientation_sigma[k] * vision.orientation_sigma[k];
-          const double gain = prior / (prior + s2);
-          variance_[k] = (1 - gain) * prior;
-          step[k] = ar * gain * e[k];
-        }
-        if (step.norm() > 0)
-          pose_.linear() =
-              Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
+        CorrectOrientation(vision, sigma, dt);
       }
     }
     valid_ = true;
@@ -119,17 +151,8 @@ bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kN
   }
   if (!valid_ || !config_.tactile) return valid_;
   // anchor again where vision moved the estimate; new contacts join where the estimate is
-  if (fresh) {
-    Anchor(grip, points);
-  } else {
-    const Pose inv = pose_.inverse();
-    for (int i = 0; i < kNumFingers; ++i) {
-      if (grip[i] && !anchored_[i]) {
-        anchor_[i] = inv * points[i];
-        anchored_[i] = true;
-      }
-    }
-  }
+  for (int i = 0; i < kNumFingers; ++i)
+    if (grip[i] && (fresh || !anchored_[i])) Anchor(i, points[i], tips);
   return true;
 }
 

@@ -44,6 +44,18 @@ void Archive::Visit(const std::string& key, Vec3* v, Range r) {
   }
 }
 
+void Archive::VisitPerAxis(const std::string& key, Vec3* v, Range r) {
+  const bool list =
+      reading() ? Has(key) && in_->node()[key].IsSequence() : !(v->array() == v->x()).all();
+  if (list) {
+    Visit(key, v, r);
+    return;
+  }
+  double s = v->x();
+  Visit(key, &s, r);
+  *v = Vec3::Constant(s);
+}
+
 void Archive::Visit(const std::string& key, std::vector<std::string>* v) {
   if (reading()) {
     *v = in_->Strings(key, *v);

@@ -35,6 +35,8 @@ class Archive {
   void Visit(const std::string& key, bool* v);
   void Visit(const std::string& key, std::string* v);
   void Visit(const std::string& key, Vec3* v, Range r = {});
+  // a per-axis value written as a scalar (the same on every palm axis) or as [x, y, z]
+  void VisitPerAxis(const std::string& key, Vec3* v, Range r = {});
   void Visit(const std::string& key, std::vector<std::string>* v);
   // a mapping {T: [4 angles], F: ..., M: ..., R: ...} [rad]; absent fingers keep their values
   void Visit(const std::string& key, JointVector* v);

@@ -219,9 +219,13 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   }
   a.Map("estimator", [&](Archive& e) {
     e.Visit("tactile", &l.estimator.tactile);
+    e.Visit("rolling", &l.estimator.rolling);
     e.Visit("position_time", &l.estimator.position_time, Range::Closed(0, 60));
     e.Visit("orientation_time", &l.estimator.orientation_time, Range::Closed(0, 60));
     e.Visit("orientation_drift", &l.estimator.orientation_drift, Range::Closed(0, 100));
+    e.Visit("innovation_time", &l.estimator.innovation_time, Range::Closed(0, 60));
+    e.Visit("innovation_bound", &l.estimator.innovation_bound, Range::Closed(0, 100));
+    e.VisitPerAxis("orientation_sigma", &l.estimator.orientation_sigma, Range::Closed(-1, 1));
     e.Visit("min_translation_contacts", &l.estimator.min_translation_contacts, Range::Closed(1, 4));
     e.Visit("min_rotation_contacts", &l.estimator.min_rotation_contacts, Range::Closed(2, 4));
   });

@@ -390,23 +390,10 @@ void VisitObject(Archive& a, ObjectSpec* o) {
   });
 }
 
-// a per-axis value written as a scalar (the same on every palm axis) or as [x, y, z]
-void VisitPerAxis(Archive& a, const std::string& key, Vec3* v, Range r) {
-  const bool list =
-      a.reading() ? a.Has(key) && a.in().node()[key].IsSequence() : !(v->array() == v->x()).all();
-  if (list) {
-    a.Visit(key, v, r);
-    return;
-  }
-  double s = v->x();
-  a.Visit(key, &s, r);
-  *v = Vec3::Constant(s);
-}
-
 void VisitNoise(Archive& a, NoiseSpec* n) {
   a.Map("vision", [&](Archive& v) {
-    VisitPerAxis(v, "position_sigma", &n->vision_position_sigma, Range::Closed(0, 0.1));
-    VisitPerAxis(v, "orientation_sigma", &n->vision_orientation_sigma, Range::Closed(0, 1));
+    v.VisitPerAxis("position_sigma", &n->vision_position_sigma, Range::Closed(0, 0.1));
+    v.VisitPerAxis("orientation_sigma", &n->vision_orientation_sigma, Range::Closed(0, 1));
     v.Visit("rate", &n->vision_rate, Range::OpenClosed(0, 10000));
   });
   a.Map("tactile", [&](Archive& t) {

@@ -30,8 +30,13 @@ controller:
   pose_filter_time: 0.03     # vision low-pass [s]
   # as local_controller.yaml: the grip contacts carry the pose between vision frames, vision
   # pulls the position back slowly (0.5 cm noise: 7 gait cycles before the S4 drop vs 1 with a
-  # plain 0.3 s low-pass)
-  estimator: {tactile: true, position_time: 1.0, orientation_time: 0.03}
+  # plain 0.3 s low-pass). Unlike it, the sensed contact points carry the pose (rolling:
+  # false) and exact vision is low-passed 0.03 s: with the local controller's estimator
+  # (rolling fingertips, vision taken at once) contingency_push_far drops the sphere; the
+  # orientation noise model of before (d 0.03, no drift detection) stays with them
+  estimator:
+    {tactile: true, position_time: 1.0, orientation_time: 0.03, rolling: false,
+     orientation_drift: 0.03, innovation_time: 0}
   auto_replan: true
   position:
     max_step_rotation: 0.004     # rad per cycle

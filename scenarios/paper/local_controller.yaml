@@ -19,10 +19,14 @@ controller:
   # side fingers) and give the least torque about the thumb-middle axis
   min_force: 0.6
   explore_force: 0.1         # exploration finger's contact force [N]
-  # object pose estimate: the grip contacts carry it between vision frames (the rigid-contact
-  # assumption of eq. 2); vision pulls it towards itself with these time constants [s]: slowly
-  # in position (vision's noise is position noise), at once in orientation
-  estimator: {tactile: true, position_time: 1.0, orientation_time: 0.03}
+  # object pose estimate (core/control/pose_estimator.h): the rolling fingertips carry it
+  # between vision frames; vision pulls the position back slowly (1 s: vision's noise is
+  # position noise) and the orientation by a per-axis Kalman gain on the accuracy vision states
+  # (orientation_sigma here would override it), drift rate d 0.01 rad/sqrt(s), the innovation's
+  # mean over 0.3 s catching the drift the contacts miss; exact vision is taken at once
+  estimator:
+    {tactile: true, rolling: true, position_time: 1.0, orientation_time: 0.0,
+     orientation_drift: 0.01, innovation_time: 0.3, innovation_bound: 2.0}
   auto_replan: true
   position:
     max_step_rotation: 0.004     # rad per cycle

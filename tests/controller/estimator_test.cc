@@ -92,6 +92,130 @@ TEST(PoseEstimator, WithoutGripContactsItLowPassesVision) {
   EXPECT_NEAR(est.pose().translation().x(), 0.01 * (1 - std::exp(-1.0)), 1e-12);
 }
 
+// vision frames at 30 Hz over the ticks of a 500 Hz controller: each orientation the rotation
+// vector noise (σ per axis) on the truth, position exact
+struct NoisyVision {
+  explicit NoisyVision(double sigma, unsigned seed = 3) : sigma(sigma), rng(seed), n(0.0, 1.0) {}
+  // the frame the controller sees at tick k (a new one every 1/30 s)
+  const PoseEstimate& At(int k, const Pose& truth) {
+    const int frame = (k * 30) / 500;
+    if (frame != last) {
+      last = frame;
+      v.valid = true;
+      v.stamp = frame / 30.0;
+      v.pose = truth;
+      const Vec3 r(n(rng), n(rng), n(rng));
+      v.pose.linear() = RotationFromVector(sigma * r) * truth.linear();
+      v.orientation_sigma = Vec3::Constant(sigma);
+    }
+    return v;
+  }
+  double sigma;
+  std::mt19937 rng;
+  std::normal_distribution<double> n;
+  PoseEstimate v;
+  int last = -1;
+};
+
+TEST(PoseEstimator, RollingFingertipsCarryTheObjectWhereTheContactPointsDoNot) {
+  // the fingertips turn with the object (sticking, rolling at the contact: the tip's material
+  // point at the contact moves with the object's) while the sensed contact points stay where
+  // they are in the palm, as a contact that rolls over both surfaces
+  PoseEstimatorConfig c;
+  c.position_time = c.orientation_time = 1.0;
+  const Vec3 c0(0.085, 0, 0.055);
+  const PoseEstimate vision{true, 0.0, At(0, c0)};
+  const std::array<Vec3, kNumFingers> points = Points(At(0, c0));
+  std::array<Pose, kNumFingers> tips;
+  for (int i = 0; i < kNumFingers; ++i) tips[i] = At(0, points[i] + Vec3(0, 0, 0.01));
+  for (bool rolling : {true, false}) {
+    c.rolling = rolling;
+    PoseEstimator est(c);
+    const std::array<Pose, kNumFingers> tips0 = tips;
+    for (int k = 0; k <= 100; ++k) {
+      const Pose motion = At(0.002 * k, c0) * At(0, c0).inverse();
+      std::array<Pose, kNumFingers> moved;
+      for (int i = 0; i < kNumFingers; ++i) moved[i] = motion * tips0[i];
+      ASSERT_TRUE(est.Update(vision, kAllGrip, points, moved));
+    }
+    const double error = Angle(est.pose(), At(0.2, c0));
+    if (rolling)
+      EXPECT_LT(error, 1e-9);
+    else
+      EXPECT_NEAR(error, 0.2, 1e-9);  // the points stood still: so does the estimate
+  }
+}
+
+// the RMS orientation error of the estimate over the last second of 4 s while the object turns
+// at `rate` [rad/s] about x and the contacts carry `carry` of that rotation
+double OrientationRms(const PoseEstimatorConfig& c, double sigma, double rate, double carry,
+                      unsigned seed) {
+  PoseEstimator est(c);
+  NoisyVision vision(sigma, seed);
+  const Vec3 c0(0.085, 0, 0.055);
+  double sq = 0;
+  int count = 0;
+  for (int k = 0; k < 500 * 4; ++k) {
+    const double angle = rate * k / 500.0;
+    const Pose truth = At(angle, c0);
+    est.Update(vision.At(k, truth), kAllGrip, Points(At(carry * angle, c0)));
+    if (k >= 500 * 3) {
+      sq += std::pow(Angle(est.pose(), truth), 2);
+      ++count;
+    }
+  }
+  return std::sqrt(sq / count);
+}
+
+TEST(PoseEstimator, AveragesOrientationNoiseWhileTheContactsHoldTheObjectStill) {
+  // σ 0.05 rad per axis (0.087 rad in 3-D): the estimate of an object held still is a small
+  // fraction of it (many frames averaged), and below the model of d 0.03 rad/√s without the
+  // drift detection (0.0165 rad per axis in steady state)
+  const PoseEstimatorConfig c;
+  PoseEstimatorConfig old = c;
+  old.orientation_drift = 0.03;
+  old.innovation_time = 0;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const double rms = OrientationRms(c, 0.05, 0, 1.0, seed);
+    EXPECT_LT(rms, 0.015);
+    EXPECT_LT(rms, 0.8 * OrientationRms(old, 0.05, 0, 1.0, seed));
+  }
+}
+
+TEST(PoseEstimator, VisionTakesOverWhereTheContactsMissPartOfTheRotation) {
+  // the contacts carry only 0.7 of a 0.1 rad/s rotation (rolling): 0.03 rad/s of drift the
+  // random walk of d 0.01 rad/√s does not expect; the innovation's mean shows it
+  const PoseEstimatorConfig c;
+  PoseEstimatorConfig blind = c;
+  blind.innovation_time = 0;
+  for (unsigned seed : {1u, 2u}) {
+    const double rms = OrientationRms(c, 0.05, 0.1, 0.7, seed);
+    EXPECT_LT(rms, 0.03);
+    EXPECT_LT(rms, 0.7 * OrientationRms(blind, 0.05, 0.1, 0.7, seed));
+  }
+  // exact vision (σ 0) is taken as it is
+  EXPECT_LT(OrientationRms(c, 0.0, 0.1, 0.7, 1), 1e-9 + 0.03 / 30);
+}
+
+TEST(PoseEstimator, TheAssumedNoiseIsSetPerAxis) {
+  // vision claims to be exact; the controller assumes 0.05 rad about x and y and trusts z
+  PoseEstimatorConfig c;
+  c.orientation_sigma = Vec3(0.05, 0.05, -1.0);
+  PoseEstimator est(c);
+  const Pose truth = At(0, Vec3(0.085, 0, 0.055));
+  PoseEstimate v{true, 0.0, truth};
+  est.Update(v, kAllGrip, Points(truth));
+  // one frame 0.05 rad off about x and about z
+  v.stamp = 1.0 / 30;
+  v.pose.linear() = RotationFromVector(Vec3(0.05, 0, 0.05)) * truth.linear();
+  est.Update(v, kAllGrip, Points(truth));
+  const Vec3 r = RotationVector(est.pose().linear() * truth.linear().transpose());
+  EXPECT_NEAR(r.z(), 0.05, 1e-3);  // z: the stated (exact) vision, taken at once
+  EXPECT_GT(r.x(), 0.0);           // x: weighed with the assumed noise, a part of the way
+  EXPECT_LT(r.x(), 0.05 * 0.9);
+  EXPECT_GT(est.orientation_variance().x(), 0.0);
+}
+
 TEST(ForcePlanner, GivenDirectionsThatCannotBalanceKeepTheGripLevel) {
   // the thumb's normal is not opposite the fingers' (as on a cylinder): no positive forces
   // along these directions balance, which must not inflate the forces
