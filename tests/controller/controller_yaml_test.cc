@@ -107,5 +107,15 @@ TEST(ControllerYaml, GaitLimitsAreCheckedWhereTheyAreWritten) {
   EXPECT_NE(g.find("controller.gait.off_axis_gain"), std::string::npos) << g;
 }
 
+TEST(ControllerYaml, TheEstimatorsAssumedVisionNoiseIsOneSigmaOrOnePerPalmAxis) {
+  EXPECT_EQ(Error(std::string(kGrasp) + "estimator: {orientation_sigma: 0.05}\n"), "");
+  EXPECT_EQ(Error(std::string(kGrasp) + "estimator: {orientation_sigma: [0.05, 0.05, -1]}\n"), "");
+  const std::string e =
+      Error(std::string(kGrasp) + "estimator: {orientation_sigma: [0.05, 2, 0]}\n");
+  EXPECT_NE(e.find("task.yaml:4: controller.estimator.orientation_sigma"), std::string::npos) << e;
+  const std::string d = Error(std::string(kGrasp) + "estimator: {innovation_time: -1}\n");
+  EXPECT_NE(d.find("controller.estimator.innovation_time"), std::string::npos) << d;
+}
+
 }  // namespace
 }  // namespace inhand::scenario
