@@ -117,13 +117,16 @@ void LocalManipulationController::UpdateVelocity(
 bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
   std::array<bool, kNumFingers> grip{};
   std::array<Vec3, kNumFingers> points{};
-  std::array<Pose, kNumFingers> tips;
-  for (Finger f : kAllFingers) {
-    const int i = Index(f);
+  for (int i = 0; i < kNumFingers; ++i) {
     grip[i] = law_[i] == PrimitiveKind::kComposite && frame.tactile[i].in_contact;
     points[i] = frame.tactile[i].point;
-    tips[i] = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
   }
+  const PoseEstimatorConfig& e = estimator_.config();
+  if (!e.tactile || !e.rolling) return estimator_.Update(frame.object, grip, points);
+  // the fingertip frames (forward kinematics) only where the rolling fit reads them
+  PoseEstimator::Tips tips;
+  for (Finger f : kAllFingers)
+    tips[Index(f)] = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
   return estimator_.Update(frame.object, grip, points, tips);
 }
 
