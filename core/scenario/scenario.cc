@@ -342,6 +342,7 @@ void VisitHand(Archive& a, HandSpec* h) {
   a.Visit("link_timeconst", &h->link_timeconst, Range::Closed(0.001, 1.0));
   a.Visit("pad_condim", &h->pad_condim, Range::Closed(3, 6));
   if (h->pad_condim == 5) a.FailAt("pad_condim", "must be 3, 4 or 6");
+  a.Visit("pad_torsional", &h->pad_torsional, Range::Closed(0, 0.05));
   a.Visit("pad_timeconst", &h->pad_timeconst, Range::Closed(0.001, 1.0));
   a.Visit("pad_solimp", &h->pad_solimp, Range::Closed(0, 1));
   if (!(h->pad_solimp.x() < 1 && h->pad_solimp.y() < 1 && h->pad_solimp.z() > 0))

@@ -40,12 +40,21 @@ struct HandSpec {
   // contact model at the fingertip pads: 3 point contact with friction, 4 adds torsional
   // friction (a soft pad), 6 adds rolling friction
   int pad_condim = 4;
+  // torsional friction of the pads (condim >= 4) per unit of their sliding coefficient [m]: the
+  // scene gives the pads MuJoCo's torsional coefficient pad_torsional * friction, the torque
+  // about the contact normal being at most that times the normal force. A Hertz contact patch
+  // of radius a resists a twist with at most (3 pi / 16) mu a N, so a pad with patch radius a
+  // has pad_torsional = (3 pi / 16) a (scenarios/common/hand.yaml: ~1.2 mm for a 2 mm patch)
+  double pad_torsional = 0.005;
   // stiffness of the fingertip pads: MuJoCo contact time constant [s] (>= 2 physics steps)
   double pad_timeconst = 0.004;
   // MuJoCo solimp of the pads (dmin, dmax, width [m]): how the pad's impedance grows with depth
   Vec3 pad_solimp{0.9, 0.95, 0.001};
   double link_timeconst = 0.004;    // contact time constant of the links and the palm [s]
   double tactile_threshold = 0.02;  // smallest force a pad reports as contact [N]
+
+  // MuJoCo's torsional coefficient of the pads [m]: pad_torsional * friction
+  double PadTorsionalFriction() const { return pad_torsional * friction; }
 };
 
 // the "human" that holds the object until the hand has it (paper Fig. 5)
@@ -73,10 +82,13 @@ struct ObjectSpec {
   Vec3 box_size{0.04, 0.04, 0.04};     // box, rounded_box: full edge lengths [m] (key `size`)
   double edge_radius = 0.006;          // rounded_box: radius of its edges and corners [m]
   double mass = 0.05;                  // [kg]
-  Vec3 friction{1.0, 0.005, 0.0001};   // sliding, torsional, rolling
-  double timeconst = 0.004;            // contact time constant of the object's surface [s]
-  Vec3 position{0.085, 0.0, 0.055};    // initial, palm frame [m]
-  Vec3 rpy = Vec3::Zero();             // initial orientation, roll-pitch-yaw [rad]
+  // sliding, torsional [m], rolling [m]. MuJoCo takes the larger of the two geoms' values, and a
+  // rigid object has no contact patch of its own: torsional 0 leaves it to the pad's
+  // (HandSpec::pad_torsional)
+  Vec3 friction{1.0, 0.0, 0.0001};
+  double timeconst = 0.004;          // contact time constant of the object's surface [s]
+  Vec3 position{0.085, 0.0, 0.055};  // initial, palm frame [m]
+  Vec3 rpy = Vec3::Zero();           // initial orientation, roll-pitch-yaw [rad]
   HumanSpec human;
   std::vector<DisturbanceSpec> disturbances;
 

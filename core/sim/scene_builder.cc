@@ -80,8 +80,8 @@ void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::HandSpec& hand) {
     }
     l << " class=\"" << (pad ? "pad" : "hand") << "\"";
     if (pad)
-      l << " condim=\"" << hand.pad_condim << "\" friction=\"" << hand.friction
-        << " 0.005 0.0001\"";
+      l << " condim=\"" << hand.pad_condim << "\" friction=\"" << hand.friction << " "
+        << hand.PadTorsionalFriction() << " 0.0001\"";
     l << "/>\n";
   }
 }

@@ -41,6 +41,24 @@ hand:
   # 0.004, 0.025 at 0.006; softer still costs orientation tracking in the robustness sweep)
   pad_timeconst: 0.006
   pad_solimp: [0.9, 0.95, 0.001]  # MuJoCo solimp of the pads: dmin, dmax, width [m]
+  # Torsional friction of the pads (pad_condim 4) per unit of their sliding µ [m]: the scene
+  # gives the pads MuJoCo's torsional coefficient pad_torsional * friction, a length: the torque
+  # about the contact normal is at most that times the normal force N. MuJoCo takes the larger
+  # of the two geoms' values, and the objects' torsional friction is 0 (rigid: no contact patch
+  # of their own), so this sets every pad contact's.
+  # What a real pad gives: pressed on the object it makes a Hertz contact, patch radius
+  # a = (3 N R* / (4 E*))^(1/3), R* = 8 mm (the 12 mm pad on a 25 mm sphere: 1/(1/12 + 1/25)),
+  # E* ~ 1.3 MPa (rubber, E 1 MPa, Poisson 0.5, on a rigid object): a = 1.3 mm at 0.5 N, 1.7 mm
+  # at 1 N, 2.4 mm at 3 N. Under the Hertz pressure p0 sqrt(1 - r^2/a^2) the friction torque is
+  # at most (3 pi / 16) mu a N = 0.59 mu a N, i.e. pad_torsional = (3 pi / 16) a: 0.0012 for a
+  # 2 mm patch (0.0008-0.0014 over 0.5-3 N), about a quarter of the 0.005 here.
+  # The default stays at 0.005 (as before this parameter) because the controllers still lean
+  # on it (README, "Torsional friction sized to the contact patch"): with 0.0012 the object
+  # matrix gains 150 g and µ 0.5, but the 9 cm cylinder's gait slows to 0.27 rad/s (in S5 the
+  # off-centre weight's moment about the F-R axis, ~12 N mm, is carried by F's and R's torsion:
+  # 0.005 x 3.2 N each holds it, 0.0012 does not) and contingency_push_far gets stuck.
+  #   --set hand.pad_torsional=0.0012    the contact-patch model
+  pad_torsional: 0.005
   tactile_threshold: 0.02  # N
   # fingers open around the place the human holds the object
   initial_q:

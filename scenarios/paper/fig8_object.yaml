@@ -9,7 +9,7 @@ seed: 1
 duration: 9.0
 object:
   mass: 0.05
-  friction: [1.0, 0.005, 0.0001]
+  friction: [1.0, 0.0, 0.0001]
   position: [0.085, 0.0, 0.055]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:

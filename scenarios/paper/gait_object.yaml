@@ -17,7 +17,7 @@ hand:
     R: [0.088, 0.015, 1.368, 0.540]
 object:
   mass: 0.05
-  friction: [1.0, 0.005, 0.0001]
+  friction: [1.0, 0.0, 0.0001]
   position: [0.08, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 noise:

@@ -31,7 +31,7 @@ object:
   height: 0.09
   rpy: [0.0, 1.5707963267948966, 0.0]
   mass: 0.08
-  friction: [1.0, 0.005, 0.0001]
+  friction: [1.0, 0.0, 0.0001]
   position: [0.095, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:

@@ -11,7 +11,7 @@ object:
   shape: sphere
   radius: 0.025
   mass: 0.05
-  friction: [1.0, 0.005, 0.0001]
+  friction: [1.0, 0.0, 0.0001]
   position: [0.085, 0.0, 0.055]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:

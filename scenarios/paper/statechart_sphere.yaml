@@ -24,7 +24,7 @@ object:
   shape: sphere
   radius: 0.025
   mass: 0.05
-  friction: [1.0, 0.005, 0.0001]
+  friction: [1.0, 0.0, 0.0001]
   position: [0.08, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
 controller:

@@ -91,10 +91,11 @@ TEST(Sensing, NoiseFreeTactileMatchesGroundTruthAndReportsNoDirection) {
 // the contact constants of the scene come from the scenario (scenarios/common/hand.yaml): the
 // links' and the pads' friction, the contact softness, the human's weld, MuJoCo's buffers
 TEST(Scene, ContactConstantsComeFromTheScenario) {
-  const auto s = testing::LoadWith(
-      testing::Source("scenarios/paper/hold_sphere.yaml"),
-      {"hand.link_friction=0.4", "hand.friction=0.7", "hand.link_timeconst=0.005",
-       "object.timeconst=0.003", "object.human.weld_timeconst=0.03", "physics.njmax=700"});
+  const auto s =
+      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
+                        {"hand.link_friction=0.4", "hand.friction=0.7", "hand.link_timeconst=0.005",
+                         "hand.pad_torsional=0.002", "object.timeconst=0.003",
+                         "object.human.weld_timeconst=0.03", "physics.njmax=700"});
   const sim::World world(s);
   const mjModel* m = world.model();
   int links = 0, pads = 0;
@@ -103,6 +104,8 @@ TEST(Scene, ContactConstantsComeFromTheScenario) {
     if (m->geom_bodyid[g] == 0 || name == sim::SceneNames::kObjectGeom) continue;  // floor, object
     const bool pad = name.size() > 4 && name.compare(name.size() - 4, 4, "_pad") == 0;
     EXPECT_DOUBLE_EQ(m->geom_friction[3 * g], pad ? 0.7 : 0.4) << name;
+    // the pads' torsional coefficient scales with their sliding one (a contact patch)
+    if (pad) EXPECT_DOUBLE_EQ(m->geom_friction[3 * g + 1], 0.002 * 0.7) << name;
     if (!pad) EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * g], 0.005) << name;
     ++(pad ? pads : links);
   }
@@ -112,6 +115,37 @@ TEST(Scene, ContactConstantsComeFromTheScenario) {
   EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * object], 0.003);
   EXPECT_DOUBLE_EQ(m->eq_solref[0], 0.03);
   EXPECT_EQ(m->njmax, 700);
+}
+
+// a pad's contact with the object twists against the pad's torsional friction: the rigid
+// object's own is 0 and MuJoCo takes the larger of the two; an object given more overrides it
+TEST(Scene, PadContactTorsionIsThePadsUnlessTheObjectHasMore) {
+  const std::string file = testing::Source("scenarios/paper/hold_sphere.yaml");
+  // the sphere's surface 1 mm inside the thumb's pad (12 mm), the pad's centre level with it
+  const sim::World open(testing::LoadWith(file, {}));
+  const int tip =
+      mj_name2id(open.model(), mjOBJ_GEOM, sim::SceneNames::TipPad(Finger::kThumb).c_str());
+  ASSERT_GE(tip, 0);
+  const Vec3 pad(open.data()->geom_xpos[3 * tip], open.data()->geom_xpos[3 * tip + 1],
+                 open.data()->geom_xpos[3 * tip + 2]);
+  const Vec3 centre = pad + Vec3(0, 0, 0.012 + 0.025 - 0.001);
+  const std::string at = "object.position=[" + std::to_string(centre.x()) + "," +
+                         std::to_string(centre.y()) + "," + std::to_string(centre.z()) + "]";
+  for (const auto& [object_torsion, expected] : {std::pair{0.0, 0.0012}, std::pair{0.003, 0.003}}) {
+    sim::World world(testing::LoadWith(
+        file, {at, "hand.pad_torsional=0.0012",
+               "object.friction=[1.0, " + std::to_string(object_torsion) + ", 0.0001]"}));
+    world.Step(1);
+    const mjData* d = world.data();
+    int found = 0;
+    for (int c = 0; c < d->ncon; ++c) {
+      if (d->contact[c].geom1 != tip && d->contact[c].geom2 != tip) continue;
+      ++found;
+      EXPECT_EQ(d->contact[c].dim, 4);
+      EXPECT_DOUBLE_EQ(d->contact[c].friction[2], expected) << "object " << object_torsion;
+    }
+    EXPECT_EQ(found, 1) << "object " << object_torsion;
+  }
 }
 
 }  // namespace
