@@ -51,13 +51,14 @@ hand:
   # E* ~ 1.3 MPa (rubber, E 1 MPa, Poisson 0.5, on a rigid object): a = 1.3 mm at 0.5 N, 1.7 mm
   # at 1 N, 2.4 mm at 3 N. Under the Hertz pressure p0 sqrt(1 - r^2/a^2) the friction torque is
   # at most (3 pi / 16) mu a N = 0.59 mu a N, i.e. pad_torsional = (3 pi / 16) a: 0.0012 for a
-  # 2 mm patch (0.0008-0.0014 over 0.5-3 N), about a quarter of the 0.005 here.
-  # The default stays at 0.005 (as before this parameter) because the controllers still lean
-  # on it (README, "Torsional friction sized to the contact patch"): with 0.0012 the object
-  # matrix gains 150 g and µ 0.5, but the 9 cm cylinder's gait slows to 0.27 rad/s (in S5 the
-  # off-centre weight's moment about the F-R axis, ~12 N mm, is carried by F's and R's torsion:
-  # 0.005 x 3.2 N each holds it, 0.0012 does not) and contingency_push_far gets stuck.
-  #   --set hand.pad_torsional=0.0012    the contact-patch model
+  # 2 mm patch (0.0008-0.0015 over 0.5-3 N), about a quarter of the 0.005 here.
+  # The default stays at 0.005 (the value before this parameter) because the controllers still
+  # lean on it (README, "Torsional friction sized to the contact patch"): with 0.0012 the object
+  # matrix also holds 150 g, but the gait drops 150 g, the ellipsoid and the 9 cm cylinder
+  # (seeds 1, 4) of its object matrix and one axis-matrix run, and the cylinder's gait slows to
+  # 0.27 rad/s: in S5 (T away) the off-centre weight's moment about the F-R axis (~12 N mm) is
+  # carried by F's and R's torsion, which 0.005 x 3.2 N each holds and 0.0012 does not.
+  #   --set hand.pad_torsional=0.0011780972450961724    the 2 mm contact patch, (3 pi / 16) a
   pad_torsional: 0.005
   tactile_threshold: 0.02  # N
   # fingers open around the place the human holds the object
