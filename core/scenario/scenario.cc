@@ -2,6 +2,7 @@
 
 #include <console_bridge/console.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -495,6 +496,10 @@ Vec3 ObjectSpec::size() const {
 
 int Scenario::steps_per_control() const {
   return std::max(1, static_cast<int>(std::lround(1.0 / (control_rate * physics.timestep))));
+}
+
+double Scenario::PadTorsionalFriction() const {
+  return hand.pad_torsional * std::max(hand.friction, object.friction.x());
 }
 
 std::string Scenario::ResolvedYaml() const {

@@ -40,11 +40,12 @@ struct HandSpec {
   // contact model at the fingertip pads: 3 point contact with friction, 4 adds torsional
   // friction (a soft pad), 6 adds rolling friction
   int pad_condim = 4;
-  // torsional friction of the pads (condim >= 4) per unit of their sliding coefficient [m]: the
-  // scene gives the pads MuJoCo's torsional coefficient pad_torsional * friction, the torque
-  // about the contact normal being at most that times the normal force. A Hertz contact patch
-  // of radius a resists a twist with at most (3 pi / 16) mu a N, so a pad with patch radius a
-  // has pad_torsional = (3 pi / 16) a (scenarios/common/hand.yaml: ~1.2 mm for a 2 mm patch)
+  // torsional friction of the pads (condim >= 4) per unit of the contact's sliding coefficient
+  // [m]: the torque about the contact normal is at most pad_torsional * mu * N. A Hertz contact
+  // patch of radius a resists a twist with at most (3 pi / 16) mu a N, so a pad with patch
+  // radius a has pad_torsional = (3 pi / 16) a (scenarios/common/hand.yaml: ~1.2 mm for a 2 mm
+  // patch). The scene gives the pads that coefficient at the µ of their contact with the object
+  // (Scenario::PadTorsionalFriction)
   double pad_torsional = 0.005;
   // stiffness of the fingertip pads: MuJoCo contact time constant [s] (>= 2 physics steps)
   double pad_timeconst = 0.004;
@@ -52,9 +53,6 @@ struct HandSpec {
   Vec3 pad_solimp{0.9, 0.95, 0.001};
   double link_timeconst = 0.004;    // contact time constant of the links and the palm [s]
   double tactile_threshold = 0.02;  // smallest force a pad reports as contact [N]
-
-  // MuJoCo's torsional coefficient of the pads [m]: pad_torsional * friction
-  double PadTorsionalFriction() const { return pad_torsional * friction; }
 };
 
 // the "human" that holds the object until the hand has it (paper Fig. 5)
@@ -147,6 +145,10 @@ struct Scenario {
   ControllerSpec controller;  // built by BuildController (core/scenario/controller_yaml.h)
 
   int steps_per_control() const;
+  // MuJoCo's torsional coefficient of the fingertip pads [m]: hand.pad_torsional times the
+  // sliding µ of a pad's contact with the object, which MuJoCo takes as the larger of the two
+  // geoms' (the object's own torsional friction is 0 unless the scenario gives it more)
+  double PadTorsionalFriction() const;
   // the resolved scenario as YAML text: every field, written by the visitors
   std::string ResolvedYaml() const;
 };

@@ -52,7 +52,8 @@ std::string Q(const Quat& q) {
 }
 
 // the role colours of the fingers are set at render time; here every link is grey
-void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::HandSpec& hand) {
+void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::Scenario& s) {
+  const scenario::HandSpec& hand = s.hand;
   for (const auto& c : link.collision_array) {
     if (!c || !c->geometry) continue;
     const bool pad = c->name.size() > 4 && c->name.compare(c->name.size() - 4, 4, "_pad") == 0;
@@ -81,7 +82,7 @@ void EmitGeoms(Xml& x, const urdf::Link& link, const scenario::HandSpec& hand) {
     l << " class=\"" << (pad ? "pad" : "hand") << "\"";
     if (pad)
       l << " condim=\"" << hand.pad_condim << "\" friction=\"" << hand.friction << " "
-        << hand.PadTorsionalFriction() << " 0.0001\"";
+        << s.PadTorsionalFriction() << " 0.0001\"";
     l << "/>\n";
   }
 }
@@ -101,7 +102,8 @@ void EmitInertial(Xml& x, const urdf::Link& link) {
 }
 
 void EmitBody(Xml& x, const urdf::Link& link, const urdf::Joint* parent_joint,
-              const scenario::HandSpec& hand) {
+              const scenario::Scenario& s) {
+  const scenario::HandSpec& hand = s.hand;
   if (parent_joint) {
     const auto& o = parent_joint->parent_to_joint_origin_transform;
     x.Line() << "<body name=\"" << Esc(link.name) << "\" pos=\"" << V(o.position) << "\" quat=\""
@@ -121,12 +123,12 @@ void EmitBody(Xml& x, const urdf::Link& link, const urdf::Joint* parent_joint,
              << parent_joint->limits->lower << " " << parent_joint->limits->upper << "\" damping=\""
              << hand.damping << "\" armature=\"" << hand.armature << "\"/>\n";
   }
-  EmitGeoms(x, link, hand);
+  EmitGeoms(x, link, s);
   if (link.name.size() > 4 && link.name.compare(link.name.size() - 4, 4, "_tip") == 0)
     x.Line() << "<site name=\"" << Esc(link.name) << "\" size=\"0.004\" rgba=\"1 0.3 0.3 1\"/>\n";
   for (const auto& j : link.child_joints) {
     for (const auto& child : link.child_links) {
-      if (child->name == j->child_link_name) EmitBody(x, *child, j.get(), hand);
+      if (child->name == j->child_link_name) EmitBody(x, *child, j.get(), s);
     }
   }
   --x.depth;
@@ -271,7 +273,7 @@ std::string BuildSceneXml(const scenario::Scenario& s) {
   for (const auto& c : s.cameras)
     x.Line() << "<camera name=\"" << Esc(c.name) << "\" pos=\"" << V(c.position) << "\" xyaxes=\""
              << XyAxes(c.position, c.lookat) << "\" fovy=\"" << c.fovy << "\"/>\n";
-  EmitBody(x, *root, nullptr, s.hand);
+  EmitBody(x, *root, nullptr, s);
   EmitObject(x, s.object);
   --x.depth;
   x.Line() << "</worldbody>\n";

@@ -41,11 +41,12 @@ hand:
   # 0.004, 0.025 at 0.006; softer still costs orientation tracking in the robustness sweep)
   pad_timeconst: 0.006
   pad_solimp: [0.9, 0.95, 0.001]  # MuJoCo solimp of the pads: dmin, dmax, width [m]
-  # Torsional friction of the pads (pad_condim 4) per unit of their sliding µ [m]: the scene
-  # gives the pads MuJoCo's torsional coefficient pad_torsional * friction, a length: the torque
-  # about the contact normal is at most that times the normal force N. MuJoCo takes the larger
-  # of the two geoms' values, and the objects' torsional friction is 0 (rigid: no contact patch
-  # of their own), so this sets every pad contact's.
+  # Torsional friction of the pads (pad_condim 4) per unit of their contact's sliding µ [m]:
+  # the scene gives the pads MuJoCo's torsional coefficient pad_torsional * µ, a length: the
+  # torque about the contact normal is at most that times the normal force N. µ is the contact's
+  # sliding coefficient, which MuJoCo takes as the larger of the pad's (friction above) and the
+  # object's; it takes the larger torsion too, and the objects' torsional friction is 0 (rigid:
+  # no contact patch of their own), so this sets every pad contact's.
   # What a real pad gives: pressed on the object it makes a Hertz contact, patch radius
   # a = (3 N R* / (4 E*))^(1/3), R* = 8 mm (the 12 mm pad on a 25 mm sphere: 1/(1/12 + 1/25)),
   # E* ~ 1.3 MPa (rubber, E 1 MPa, Poisson 0.5, on a rigid object): a = 1.3 mm at 0.5 N, 1.7 mm

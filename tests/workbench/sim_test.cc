@@ -91,11 +91,11 @@ TEST(Sensing, NoiseFreeTactileMatchesGroundTruthAndReportsNoDirection) {
 // the contact constants of the scene come from the scenario (scenarios/common/hand.yaml): the
 // links' and the pads' friction, the contact softness, the human's weld, MuJoCo's buffers
 TEST(Scene, ContactConstantsComeFromTheScenario) {
-  const auto s =
-      testing::LoadWith(testing::Source("scenarios/paper/hold_sphere.yaml"),
-                        {"hand.link_friction=0.4", "hand.friction=0.7", "hand.link_timeconst=0.005",
-                         "hand.pad_torsional=0.002", "object.timeconst=0.003",
-                         "object.human.weld_timeconst=0.03", "physics.njmax=700"});
+  const auto s = testing::LoadWith(
+      testing::Source("scenarios/paper/hold_sphere.yaml"),
+      {"hand.link_friction=0.4", "hand.friction=0.7", "hand.link_timeconst=0.005",
+       "hand.pad_torsional=0.002", "object.friction=[0.5, 0, 0.0001]", "object.timeconst=0.003",
+       "object.human.weld_timeconst=0.03", "physics.njmax=700"});
   const sim::World world(s);
   const mjModel* m = world.model();
   int links = 0, pads = 0;
@@ -104,7 +104,8 @@ TEST(Scene, ContactConstantsComeFromTheScenario) {
     if (m->geom_bodyid[g] == 0 || name == sim::SceneNames::kObjectGeom) continue;  // floor, object
     const bool pad = name.size() > 4 && name.compare(name.size() - 4, 4, "_pad") == 0;
     EXPECT_DOUBLE_EQ(m->geom_friction[3 * g], pad ? 0.7 : 0.4) << name;
-    // the pads' torsional coefficient scales with their sliding one (a contact patch)
+    // the pads' torsional coefficient scales with their contact's sliding µ (a contact patch):
+    // the larger of the pad's 0.7 and the object's 0.5
     if (pad) EXPECT_DOUBLE_EQ(m->geom_friction[3 * g + 1], 0.002 * 0.7) << name;
     if (!pad) EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * g], 0.005) << name;
     ++(pad ? pads : links);
@@ -117,8 +118,10 @@ TEST(Scene, ContactConstantsComeFromTheScenario) {
   EXPECT_EQ(m->njmax, 700);
 }
 
-// a pad's contact with the object twists against the pad's torsional friction: the rigid
-// object's own is 0 and MuJoCo takes the larger of the two; an object given more overrides it
+// a pad's contact with the object twists against the pad's torsional friction at the contact's
+// sliding µ (MuJoCo takes the larger of the two geoms' µ: here the object's 1.2 over the pad's
+// 1.0); the rigid object's own torsion is 0 and MuJoCo takes the larger of the two; an object
+// given more overrides it
 TEST(Scene, PadContactTorsionIsThePadsUnlessTheObjectHasMore) {
   const std::string file = testing::Source("scenarios/paper/hold_sphere.yaml");
   // the sphere's surface 1 mm inside the thumb's pad (12 mm), the pad's centre level with it
@@ -131,10 +134,11 @@ TEST(Scene, PadContactTorsionIsThePadsUnlessTheObjectHasMore) {
   const Vec3 centre = pad + Vec3(0, 0, 0.012 + 0.025 - 0.001);
   const std::string at = "object.position=[" + std::to_string(centre.x()) + "," +
                          std::to_string(centre.y()) + "," + std::to_string(centre.z()) + "]";
-  for (const auto& [object_torsion, expected] : {std::pair{0.0, 0.0012}, std::pair{0.003, 0.003}}) {
+  for (const auto& [object_torsion, expected] :
+       {std::pair{0.0, 0.0012 * 1.2}, std::pair{0.003, 0.003}}) {
     sim::World world(testing::LoadWith(
         file, {at, "hand.pad_torsional=0.0012",
-               "object.friction=[1.0, " + std::to_string(object_torsion) + ", 0.0001]"}));
+               "object.friction=[1.2, " + std::to_string(object_torsion) + ", 0.0001]"}));
     world.Step(1);
     const mjData* d = world.data();
     int found = 0;
@@ -142,6 +146,7 @@ TEST(Scene, PadContactTorsionIsThePadsUnlessTheObjectHasMore) {
       if (d->contact[c].geom1 != tip && d->contact[c].geom2 != tip) continue;
       ++found;
       EXPECT_EQ(d->contact[c].dim, 4);
+      EXPECT_DOUBLE_EQ(d->contact[c].friction[0], 1.2);
       EXPECT_DOUBLE_EQ(d->contact[c].friction[2], expected) << "object " << object_torsion;
     }
     EXPECT_EQ(found, 1) << "object " << object_torsion;
