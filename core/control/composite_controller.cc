@@ -18,6 +18,7 @@ void CompositeController::StartForce(FingerLawState* s, const Vec3& tip, const V
   if (f_des > 0.0 && f > f_des) depth *= f_des / f;
   s->x_ref = tip;
   s->integral = std::clamp(depth, 0.0, config_.max_force_offset);
+  s->f_des = f_des;
 }
 
 void CompositeController::StartPosition(FingerLawState* s, const Vec3& tip) const {
@@ -26,11 +27,17 @@ void CompositeController::StartPosition(FingerLawState* s, const Vec3& tip) cons
 }
 
 Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f,
-                                       double dt) const {
+                                       double dt, double compliance) const {
   if (u.isZero()) return Vec3::Zero();
   const double e = f_des - f;
   const double bound = config_.max_force_offset;
-  s->integral = std::clamp(s->integral + config_.force_i * e * dt, -bound, bound);
+  // feedforward: a contact pressed through a finger of compliance c needs its depth changed by
+  // c Δf_des for a change Δf_des of the set-point; the integral then only removes the model's
+  // error instead of integrating the whole step (Ki against the finger's stiffness: ~60 ms)
+  const double step = s->f_des >= 0 ? f_des - s->f_des : 0.0;
+  s->f_des = f_des;
+  s->integral =
+      std::clamp(s->integral + config_.force_i * e * dt + compliance * step, -bound, bound);
   return u * std::clamp(config_.force_p * e + s->integral, -bound, bound);
 }
 
@@ -40,14 +47,14 @@ void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
 
 Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff,
                                     const Vec3& dp_fb, const Vec3& u, double f_des, double f,
-                                    double dt) const {
+                                    double dt, double compliance) const {
   // the position error's correction acts in the contact tangent plane only: along u the force
   // channel is in charge, and an integrated normal correction would wind up against its PI
   Vec3 fb = dp_fb;
   if (config_.tangential_feedback && !u.isZero()) fb -= u * u.dot(fb);
   s->x_ref += dp_ff + fb;
   BoundLead(s, tip);
-  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt);
+  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt, compliance);
   return s->x_cmd;
 }
 

@@ -34,6 +34,7 @@ struct CompositeConfig {
 struct FingerLawState {
   Vec3 x_ref = Vec3::Zero();  // fingertip reference, palm frame [m]
   double integral = 0.0;      // Ki ∫e [m]
+  double f_des = -1.0;        // last tick's desired force (< 0: none yet) [N]
   Vec3 x_cmd = Vec3::Zero();  // last command
 };
 
@@ -52,8 +53,10 @@ class CompositeController {
 
   // @pre u is unit (or zero: no force channel)
   // dp_fb: the position channel's P correction (Kp applied by the planner), dp_ff the motion
+  // compliance: the finger's compliance along u [m/N] (0: none); the force channel's depth
+  // then also moves by compliance x the change of f_des (the feedforward, see ForceChannel)
   Vec3 Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff, const Vec3& dp_fb,
-                 const Vec3& u, double f_des, double f, double dt) const;
+                 const Vec3& u, double f_des, double f, double dt, double compliance = 0.0) const;
   // @pre n is unit
   Vec3 Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal, const Vec3& n, double f_des,
               double f, double dt) const;
@@ -62,7 +65,8 @@ class CompositeController {
   const CompositeConfig& config() const { return config_; }
 
  private:
-  Vec3 ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f, double dt) const;
+  Vec3 ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f, double dt,
+                    double compliance = 0.0) const;
   void BoundLead(FingerLawState* s, const Vec3& tip) const;
   CompositeConfig config_;
 };

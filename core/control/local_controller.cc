@@ -162,9 +162,14 @@ ForcePlan LocalManipulationController::PlanForces(
                          : planned_force_[i] > 0 ? planned_force_[i]
                                                  : config_.force.grip_force;
     }
+    Vec3 load = Vec3::Zero();
+    if (config_.balance_load) {
+      load = resultant;
+      for (const BalanceContact& c : balance) load -= c.force * c.normal;
+    }
     const std::vector<Vec3> u =
         BalanceMoments(balance, estimator_.pose().translation(),
-                       config_.force.mu_min / config_.force.friction_margin);
+                       config_.force.mu_min / config_.force.friction_margin, load);
     for (std::size_t k = 0; k < contacts.size(); ++k)
       if (balance[k].adjustable) contacts[k].direction = u[k];
   }
@@ -258,7 +263,12 @@ LocalOutput LocalManipulationController::Step(
           dp_ff = PositionPlanner::Displacement(object.estimate, m_ff, p);
           dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
-        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt);
+        double compliance = 0.0;
+        if (config_.servo_kp > 0) {
+          const TipJacobian J = model_.Jacobian(f, HandModel::Slice(frame.q, f));
+          compliance = (J.transpose() * u).squaredNorm() / config_.servo_kp;
+        }
+        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt, compliance);
         commanded_[i] = dp_ff;  // the object motion this contact was asked to follow
         fo.direction = u;
         fo.force_desired = f_des;

@@ -72,7 +72,19 @@ struct LocalControllerConfig {
   // force.friction_margin) so the grip has no moment about the object centre estimate
   // (core/control/moment_balance.h: flat faces, edges, cylinders)
   bool balance_moments = false;
+  // with balance_moments: the tangential parts also carry the resultant the normal forces miss
+  // (moment_balance.h, load rows)
+  bool balance_load = false;
   double max_lost_time = 0.5;  // a lost contact's last point stays in the force plan [s]
+  // Force feedforward. The hand's joint servo gain [N m/rad] (0: unknown, no feedforward).
+  // The IK turns a tip step d into the least-norm joint step Jᵀ(J Jᵀ)⁻¹ d, whose servo torque
+  // kp Jᵀ(J Jᵀ)⁻¹ d is balanced by the tip force kp (J Jᵀ)⁻¹ d: the tip compliance is
+  // J Jᵀ / kp, along the force direction u  c = |Jᵀu|² / kp (contact compliance comes on top,
+  // the integral covers it). The composite law's force channel moves its depth by c Δf_des
+  // when the desired force changes (CompositeController::ForceChannel): a weight the release
+  // hands over, the thumb's 1.9 -> 4.5 N, is then followed in ticks instead of the ~80 ms of
+  // the integral against a ~150 N/m finger (Ki 0.08 m/(N s)).
+  double servo_kp = 0.0;
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)

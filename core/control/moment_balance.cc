@@ -6,7 +6,7 @@
 namespace inhand {
 
 std::vector<Vec3> BalanceMoments(const std::vector<BalanceContact>& contacts, const Vec3& centre,
-                                 double max_tangent) {
+                                 double max_tangent, const Vec3& load) {
   const int n = static_cast<int>(contacts.size());
   std::vector<Vec3> u(n);
   std::vector<int> cols;  // contacts that get a tangential part
@@ -41,6 +41,7 @@ std::vector<Vec3> BalanceMoments(const std::vector<BalanceContact>& contacts, co
     }
   }
   Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  b.head<3>() = load;
   b.tail<3>() = -moment / lever;
   const Eigen::Matrix<double, 6, 6> AAt =
       A * A.transpose() + 1e-3 * Eigen::Matrix<double, 6, 6>::Identity();

@@ -24,8 +24,21 @@
 // rest. The direction is u_i = (a_i n_i + t_i) / |a_i n_i + t_i|. With normals that meet at o
 // (a sphere) M = 0 and u_i = n_i.
 //
+// Load rows (`load`, LocalControllerConfig::balance_load). The same tangential parts can also
+// carry the friction load of the force planner's grip law (force_planner.h, G1): the part r of
+// the resultant R the position feedback asks for that the normal forces do not deliver,
+// r = R - Σ a_i n_i. With Σ t_i = r (instead of 0) friction is planned where it is needed
+// rather than left to the fingertips' uncontrolled tangential stiffness. Why: in the Fig. 8
+// grasp (the thumb under the sphere, its normal tilted 19° by its 8 mm offset, F, M, R above)
+// no set of positive normal forces lifts the object or even cancels the thumb's sideways push
+// (the thumb's x component can only be balanced by fingers that also press down), so every
+// gram is carried by friction: measured before the release, the thumb's friction is at its cone
+// (1.7 of 1.85 N, pushing +x against -0.4..-0.9 N on F, M, R: stress the human's hold carries and
+// the release lets go). Same cap (the assumed cone), same least norm; where the cap binds, the
+// load is carried in part and the position feedback carries the rest.
+//
 // inputs: contact points, normal estimates and planned normal forces, the object centre estimate,
-// the cap. outputs: unit force directions. No object geometry, mass or friction.
+// the cap, the load. outputs: unit force directions. No object geometry, mass or friction.
 #pragma once
 
 #include <vector>
@@ -42,7 +55,9 @@ struct BalanceContact {
 };
 
 // one unit direction per contact (the normal where it is not adjustable or has no force)
+// `load`: the net tangential force the set is to carry (Σ t_i = load; zero: none, the
+// resultant unchanged)
 std::vector<Vec3> BalanceMoments(const std::vector<BalanceContact>& contacts, const Vec3& centre,
-                                 double max_tangent);
+                                 double max_tangent, const Vec3& load = Vec3::Zero());
 
 }  // namespace inhand

@@ -46,6 +46,38 @@ TEST(CompositeController, IntegralRemovesAConstantForceOffset) {
   EXPECT_NEAR(SettledForce(c, 0.0, 0.1), 0.1, 1e-3);
 }
 
+// the force after `ticks` of a step of the set-point from 1 N to 3 N on the spring contact,
+// the force channel feeding the step forward through `compliance` [m/N] (0: the PI alone)
+double ForceAfterStep(double compliance, int ticks) {
+  CompositeConfig c;
+  c.force_p = 0.0005;
+  c.force_i = 0.08;
+  c.max_force_offset = 0.04;  // the tip starts 5 mm off the wall: 3 N needs 2.5 cm
+  const CompositeController law(c);
+  SpringContact plant;
+  FingerLawState s;
+  s.x_cmd = plant.tip;
+  law.StartForce(&s, plant.tip, Vec3::UnitX(), 1.0);
+  auto step = [&](double f_des) {
+    plant.Step(law.Composite(&s, plant.tip, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX(), f_des,
+                             plant.force, 0.002, compliance));
+  };
+  for (int k = 0; k < 3000; ++k) step(1.0);
+  EXPECT_NEAR(plant.force, 1.0, 1e-3);
+  for (int k = 0; k < ticks; ++k) step(3.0);
+  return plant.force;
+}
+
+TEST(CompositeController, FeedforwardThroughTheComplianceFollowsASetPointStep) {
+  // the PI alone (Ki 0.08 m/(N s) against 150 N/m): a time constant of ~80 ms
+  EXPECT_LT(ForceAfterStep(0.0, 10), 2.0);
+  // the depth moves by the step over the finger's compliance: there within a tick (plus the
+  // P term's 0.15 N on the first tick's 2 N error)
+  EXPECT_NEAR(ForceAfterStep(1.0 / 150.0, 1), 3.0, 0.25);
+  // a compliance off by a third: the integral removes the rest
+  EXPECT_NEAR(ForceAfterStep(2.0 / 450.0, 1000), 3.0, 1e-3);
+}
+
 TEST(CompositeController, PositionChannelMovesTheReference) {
   const CompositeController law;
   FingerLawState s;

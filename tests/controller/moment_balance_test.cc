@@ -89,5 +89,45 @@ TEST(MomentBalance, FixedContactsAddMomentButKeepTheirNormal) {
   for (std::size_t i = 0; i < c.size(); ++i) EXPECT_TRUE(one[i].isApprox(c[i].normal));
 }
 
+// the Fig. 8 grasp on a sphere (r 3.7 cm to the tip centres' contact points): the thumb under
+// it, its normal tilted off the vertical, F, M, R above
+std::vector<BalanceContact> SphereGrasp() {
+  const double r = 0.037;
+  std::vector<BalanceContact> c;
+  for (const Vec3& d :
+       {Vec3(0.33, 0, -0.94), Vec3(-0.1, 0.59, 0.8), Vec3(-0.24, 0, 0.97), Vec3(-0.1, -0.59, 0.8)})
+    c.push_back({kCentre + r * d.normalized(), -d.normalized(), 1.0});
+  c[0].force = 2.0;
+  return c;
+}
+
+TEST(MomentBalance, TangentialPartsCarryTheLoadTheNormalsMiss) {
+  // the normal forces of the sphere grasp miss a resultant: their own net force (the thumb's
+  // sideways push, the three fingers' downward one) and 0.5 N up the planner asks for; the
+  // tangential parts carry it (the friction load of the force planner's G1), still without a
+  // moment about the centre
+  const std::vector<BalanceContact> c = SphereGrasp();
+  std::vector<Vec3> n;
+  for (const BalanceContact& b : c) n.push_back(b.normal);
+  const Wrench w0 = Of(c, n);
+  const Vec3 load = Vec3(0, 0, 0.5) - w0.force;
+  const std::vector<Vec3> u = BalanceMoments(c, kCentre, 1.0, load);
+  const Wrench w = Of(c, u);
+  EXPECT_LT((w.force - Vec3(0, 0, 0.5)).norm(), 2e-3);
+  EXPECT_LT(w.moment.norm(), 1e-4);
+  // inside the assumed cone the load is carried in part, in its direction
+  const double cap = 0.4 / 1.5;
+  const std::vector<Vec3> capped = BalanceMoments(c, kCentre, cap, load);
+  const Vec3 carried = Of(c, capped).force - w0.force;
+  EXPECT_GT(carried.dot(load.normalized()), 0.2 * load.norm());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double cos = capped[i].dot(c[i].normal);
+    EXPECT_LE(std::sqrt(1 - cos * cos) / cos, cap + 1e-9);
+  }
+  // no load: the sphere's normals stay normals
+  const std::vector<Vec3> none = BalanceMoments(c, kCentre, cap);
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_LT((none[i] - c[i].normal).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace inhand
