@@ -234,7 +234,15 @@ LocalOutput LocalManipulationController::Step(
       u = out.plan.direction[slot[i]];
       f_des = out.plan.magnitude[slot[i]];
     }
-    planned_force_[i] = slot[i] >= 0 && out.plan.valid ? f_des : 0.0;
+    {
+      const double planned = slot[i] >= 0 && out.plan.valid ? f_des : 0.0;
+      // with load rows the directions depend on the forces they are planned for, and taking
+      // the last plan's forces as they are alternates between two plans every tick (F, R
+      // 1.4 <-> 1.95 N, M 1.5 <-> 0.65 N at 250 g): the balance reads their mean instead
+      planned_force_[i] = config_.balance_load && planned > 0 && planned_force_[i] > 0
+                              ? 0.5 * (planned_force_[i] + planned)
+                              : planned;
+    }
     if (a.law == PrimitiveKind::kHybrid) {
       if (!normal_[i].isZero()) u = normal_[i];
       f_des = a.force;
