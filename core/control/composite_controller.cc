@@ -36,8 +36,11 @@ Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double 
   // error instead of integrating the whole step (Ki against the finger's stiffness: ~60 ms)
   const double step = s->f_des >= 0 ? f_des - s->f_des : 0.0;
   s->f_des = f_des;
-  s->integral =
-      std::clamp(s->integral + config_.force_i * e * dt + compliance * step, -bound, bound);
+  // the integral backs the tip off at most max_retract_speed
+  double integration = config_.force_i * e * dt;
+  if (config_.max_retract_speed > 0)
+    integration = std::max(integration, -config_.max_retract_speed * dt);
+  s->integral = std::clamp(s->integral + integration + compliance * step, -bound, bound);
   return u * std::clamp(config_.force_p * e + s->integral, -bound, bound);
 }
 

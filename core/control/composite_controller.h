@@ -27,6 +27,13 @@ struct CompositeConfig {
   double tangent_gain = 3.0;       // hybrid tangent-plane position gain [1/s]
   double max_speed = 0.04;         // reference speed bound, position law [m/s]
   double slide_speed = 0.04;       // reference speed bound, hybrid law (sliding back) [m/s]
+  // bound on how fast the force channel backs the tip away from the contact [m/s]; 0: none.
+  // A push on the object presses a grip finger far above its set force (7 N against 1.5 N in
+  // contingency_push_far): the integral, at force_i per N, backs the finger off at ~0.4 m/s
+  // and the grip makes way for the object (the hand then holds it with two fingers, or not
+  // at all). Bounded, the finger yields like a stiff spring (the P term and the pad) for the
+  // length of an impact and backs off only as fast as a settled over-force asks.
+  double max_retract_speed = 0.0;
   // composite law: the position feedback moves x_ref in the contact tangent plane only
   bool tangential_feedback = true;
 };

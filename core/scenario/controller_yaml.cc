@@ -261,6 +261,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     if (p.reading()) k.slide_speed = k.max_speed;  // no slide_speed: as fast as max_speed
     p.Visit("slide_speed", &k.slide_speed, Range::OpenClosed(0, 5));
     p.Visit("tangential_feedback", &k.tangential_feedback);
+    p.Visit("max_retract_speed", &k.max_retract_speed, Range::Closed(0, 5));
   });
   a.Map("ik", [&](Archive& p) {
     p.Visit("damping", &l.ik.damping, Range::Closed(0, 1));

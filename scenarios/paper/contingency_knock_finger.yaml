@@ -1,6 +1,8 @@
 # Contingency (paper §III.B, "unexpectedly finger leave the object surface"): while the hand
-# holds the sphere in the gait grasp, an impulse on the object (0.02 s of 12 N along -y, 0.24 N s)
-# pushes it away from F (the +y side contact) and knocks F off. Auto-replan: the tactile loss
+# holds the sphere in the gait grasp, an impulse on the object (0.025 s of 12 N along -y, 0.3 N s)
+# pushes it away from F (the +y side contact) and knocks F off. (0.02 s knocked F off for less
+# than replan_delay once the grip fingers stopped making way for the push,
+# composite.max_retract_speed: the force law found the contact again by itself.) Auto-replan: the tactile loss
 # is detected, F re-approaches its last contact along its last force direction and grips again
 # while T, M and R hold; the task waits for it, then goes on with one regrasp period.
 # Acceptance (ground truth): F's true force returns to its desired value (within 25 %) after the
@@ -25,7 +27,7 @@ object:
   position: [0.08, 0.0, 0.045]
   human: {holds: true, release_on_request: true, release_delay: 0.2}
   disturbances:
-    - {time: 2.5, duration: 0.02, force: [0.0, -12.0, 0.0]}
+    - {time: 2.5, duration: 0.025, force: [0.0, -12.0, 0.0]}
 controller:
   tasks:
     - {type: hold, duration: 2.0}

@@ -58,6 +58,12 @@ controller:
     max_force_offset: 0.02
     max_lead: 0.008
     max_speed: 0.04            # free motion and re-approach (0.08: contingency_push_far drops)
+    # the force channel backs a grip finger off at most 0.1 m/s: contingency_push_far's push
+    # pressed R and T with 6-8 N against 1.5 N and the integral (0.08 m/(N s)) backed them off
+    # at ~0.4 m/s, 1.2 cm in the 30 ms push; the sphere went 3 cm, took F and M off and the
+    # two left (T below, R beside it) held it by chance: 4 of 18 perturbed runs (rotation_gain
+    # 0.005-0.04 x push at 2.4/2.5/2.6 s) held, 18 of 18 with this bound (0.04 too; 0.2: 15)
+    max_retract_speed: 0.1
     # the explorer slides back ~2 cm per period: at 3/s and 4 cm/s that alone took 0.75 s, the
     # longest part of a period (gait_sphere about +x at 0.3 rad/s: 0.12 -> 0.25 rad/s with
     # these and the rotate task's 0.05 s guard dwell)

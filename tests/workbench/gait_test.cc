@@ -227,21 +227,40 @@ TEST(GaitAcceptance, KnockedOffFingerIsRecoveredByAutoReplan) {
   EXPECT_LT(std::sqrt(sq / n), 0.25);
 }
 
-// Contingency, harder: a longer push carries the sphere ~3 cm, so F's first re-approach misses;
-// the re-approach retries from the newest estimate and the hand recovers. Without retries
-// (replan_retry 10 s: no retry before the sphere has fallen) the same push ends with the sphere on
-// the floor.
+// Contingency, harder: a longer push (12 N for 30 ms) takes F (and often M) off the sphere and
+// the hand recovers. The grip fingers back off at most composite.max_retract_speed, so the
+// grasp resists the push and carries the sphere ~1.6 cm (3 cm with the compliant grasp of
+// before, which held only by chance: 4 of 18 runs perturbed in rotation_gain and push time).
+// The re-approach retries are shown on that compliant grasp: without them (replan_retry 10 s:
+// no retry before the sphere has fallen) the same push ends with the sphere on the floor.
 TEST(GaitAcceptance, ReapproachRetriesUntilItFindsTheObjectAgain) {
-  const auto r = testing::RunPaper("contingency_push_far", testing::FreshDir("run"));
+  const std::string dir = testing::FreshDir("run");
+  const auto r = testing::RunPaper("contingency_push_far", dir);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.outcome.status, "ok") << r.outcome.reason;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   EXPECT_EQ(r.state_sequence, "S1 S2 S1 S3 S1 S4 S1 S5 S1");
-  EXPECT_GT(testing::Metric(r, "max_displacement_after_release_m"), 0.02);  // it was pushed far
+  // pushed further than contingency_knock_finger's 0.9 cm (1.6 cm)
+  EXPECT_GT(testing::Metric(r, "max_displacement_after_release_m"), 0.012);
+  // F was knocked off, and auto-replan brought it back into the grasp
+  const TraceTable t = TraceTable::ReadCsv(dir + "/trace.csv");
+  const auto& time = t.time();
+  const auto& phase = t.Column("task/phase");
+  const auto& f_true = t.Column("finger/F/force_true");
+  double lost = -1, replan_end = -1;
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (time[i] < 2.5) continue;
+    if (lost < 0 && f_true[i] < 1e-3) lost = time[i];
+    if (std::lround(phase[i]) == Code(TaskPhase::kReplan)) replan_end = time[i];
+  }
+  ASSERT_GT(lost, 0) << "the push did not take F off the object";
+  ASSERT_GT(replan_end, lost) << "no auto-replan after the push";
 
-  const auto no_retry = testing::RunPaper("contingency_push_far", testing::FreshDir("run"),
-                                          {"controller.replan_retry=10"});
+  const auto no_retry =
+      testing::RunPaper("contingency_push_far", testing::FreshDir("run"),
+                        {"controller.replan_retry=10", "controller.composite.max_retract_speed=0"});
   ASSERT_TRUE(no_retry.ok) << no_retry.error;
+  EXPECT_GT(testing::Metric(no_retry, "max_displacement_after_release_m"), 0.02);
   EXPECT_EQ(testing::Metric(no_retry, "dropped"), 1.0);
 }
 
