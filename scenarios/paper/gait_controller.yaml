@@ -31,9 +31,11 @@ controller:
   # as local_controller.yaml: the grip contacts carry the pose between vision frames, vision
   # pulls the position back slowly (0.5 cm noise: 7 gait cycles before the S4 drop vs 1 with a
   # plain 0.3 s low-pass). Unlike it, the sensed contact points carry the pose (rolling:
-  # false) and exact vision is low-passed 0.03 s: with the local controller's estimator
-  # (rolling fingertips, vision taken at once) contingency_push_far drops the sphere; the
-  # orientation noise model of before (d 0.03, no drift detection) stays with them
+  # false) and exact vision is low-passed 0.03 s; the orientation noise model of before
+  # (d 0.03, no drift detection) stays with them. With the local controller's estimator
+  # (rolling fingertips, vision taken at once) contingency_push_far dropped the sphere until
+  # composite.max_retract_speed; now it holds (18 of 18 perturbed runs); the gait matrices
+  # with it are not measured yet
   estimator:
     {tactile: true, position_time: 1.0, orientation_time: 0.03, rolling: false,
      orientation_drift: 0.03, innovation_time: 0}
@@ -43,7 +45,10 @@ controller:
     max_step_translation: 0.0005 # m per cycle
     # share of the orientation error corrected per cycle. 0.04 would halve the gait runs'
     # orientation error (Fig. 10 RMS 0.023 -> 0.013 rad) and the z gait's drift off its axis
-    # (0.17 -> 0.09 rad), but contingency_push_far then drops after its push (0.02 too)
+    # (+z seeds 1-2: 0.173, 0.147 -> 0.087, 0.087 rad; (1,1,0) seed 1 0.099 -> 0.074), and
+    # contingency_push_far holds at it now (composite.max_retract_speed), but the 150 g
+    # sphere and the ellipsoid of the gait object matrix drop (0.03: the 150 g sphere drops,
+    # +z drift 0.100, 0.096; 0.02: both hold, +z drift 0.122, 0.111)
     rotation_gain: 0.01
     translation_gain: 0.03
     resultant_p: 100             # N/m: position error -> desired resultant force
@@ -57,7 +62,9 @@ controller:
     force_i: 0.08
     max_force_offset: 0.02
     max_lead: 0.008
-    max_speed: 0.04            # free motion and re-approach (0.08: contingency_push_far drops)
+    # free motion and re-approach (0.08: contingency_push_far dropped until max_retract_speed;
+    # holds now, 18 of 18 perturbed runs; the gait matrices with it are not measured)
+    max_speed: 0.04
     # the force channel backs a grip finger off at most 0.1 m/s: contingency_push_far's push
     # pressed R and T with 6-8 N against 1.5 N and the integral (0.08 m/(N s)) backed them off
     # at ~0.4 m/s, 1.2 cm in the 30 ms push; the sphere went 3 cm, took F and M off and the
