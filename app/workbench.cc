@@ -295,7 +295,13 @@ std::string SceneWithInitialKeyframe(const std::string& xml, const sim::World& w
 
 std::unique_ptr<Controller> MakeController(const scenario::Scenario& s) {
   const HandModel model = HandModel::FromUrdfFile(s.hand.urdf);
-  return scenario::BuildController(s.controller, model);
+  // the controller knows its own hand's joint servo (the scenario's `hand:`), not the object
+  scenario::ControllerSpec spec = s.controller;
+  ServoModel& servo = spec.manipulation.local.servo;
+  servo.kp = s.hand.kp;
+  servo.damping = s.hand.damping;
+  servo.armature = s.hand.armature;
+  return scenario::BuildController(spec, model);
 }
 
 std::string MetricsJson(const MetricList& metrics, const std::string& state_sequence) {

@@ -13,17 +13,26 @@ Vec3 Bounded(const Vec3& v, double bound) {
 }  // namespace
 
 void CompositeController::StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u,
-                                     double f_des, double f) const {
+                                     double f_des, double f, double stiffness) const {
   double depth = u.dot(s->x_cmd - tip);
-  if (f_des > 0.0 && f > f_des) depth *= f_des / f;
   s->x_ref = tip;
+  if (f_des > 0.0 && f > f_des) {
+    if (stiffness > 0) {
+      s->x_ref = s->x_cmd - u * depth;  // the command's tangential lead, on the tip's plane
+      depth -= (f - f_des) / stiffness;
+    } else {
+      depth *= f_des / f;
+    }
+  }
   s->integral = std::clamp(depth, 0.0, config_.max_force_offset);
   s->f_des = f_des;
+  s->v_ref = s->a_ref = Vec3::Zero();
 }
 
 void CompositeController::StartPosition(FingerLawState* s, const Vec3& tip) const {
   s->x_ref = s->x_cmd.isZero() ? tip : s->x_cmd;
   s->integral = 0.0;
+  s->v_ref = s->a_ref = Vec3::Zero();
 }
 
 Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f,
@@ -64,8 +73,19 @@ Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Ve
 Vec3 CompositeController::Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal,
                                  const Vec3& n, double f_des, double f, double dt) const {
   const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity() - n * n.transpose();
-  const Vec3 step = tangent * (config_.tangent_gain * dt * (goal - s->x_ref));
-  s->x_ref += Bounded(step, config_.slide_speed * dt);
+  const Vec3 step =
+      Bounded(tangent * (config_.tangent_gain * dt * (goal - s->x_ref)), config_.slide_speed * dt);
+  if (config_.slide_accel > 0 && dt > 0) {
+    const Vec3 v_last = tangent * s->v_ref;
+    const Vec3 v = v_last + Bounded(step / dt - v_last, config_.slide_accel * dt);
+    s->a_ref = (v - v_last) / dt;
+    s->v_ref = v;
+    s->x_ref += v * dt;
+  } else {
+    s->v_ref = dt > 0 ? Vec3(step / dt) : Vec3::Zero();
+    s->a_ref = Vec3::Zero();
+    s->x_ref += step;
+  }
   // the normal part of x_ref stays on the surface the tip is at; the force channel does depth
   s->x_ref -= n * n.dot(s->x_ref - tip);
   BoundLead(s, tip);

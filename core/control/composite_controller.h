@@ -34,6 +34,10 @@ struct CompositeConfig {
   // at all). Bounded, the finger yields like a stiff spring (the P term and the pad) for the
   // length of an impact and backs off only as fast as a settled over-force asks.
   double max_retract_speed = 0.0;
+  // bound on the hybrid reference's tangential acceleration [m/s^2]; 0: none (the reference
+  // speed steps). What the servo feedforward (LocalControllerConfig::servo) drives the
+  // finger's inertia with: a stepped speed has no finite acceleration to feed forward.
+  double slide_accel = 0.0;
   // composite law: the position feedback moves x_ref in the contact tangent plane only
   bool tangential_feedback = true;
 };
@@ -43,6 +47,8 @@ struct FingerLawState {
   double integral = 0.0;      // Ki ∫e [m]
   double f_des = -1.0;        // last tick's desired force (< 0: none yet) [N]
   Vec3 x_cmd = Vec3::Zero();  // last command
+  Vec3 v_ref = Vec3::Zero();  // hybrid law: x_ref's tangential velocity [m/s]
+  Vec3 a_ref = Vec3::Zero();  // ... and acceleration [m/s^2]
 };
 
 class CompositeController {
@@ -53,8 +59,13 @@ class CompositeController {
   // x_ref at the tip, the integral holding the last command's depth along `u`. Where the new
   // set-point is below the sensed force (a grip finger turning explorer), the depth is scaled
   // by f_des / f, as a linear contact would need, instead of integrating the way down.
+  // With the servo's own tip stiffness along u known (`stiffness` > 0, [N/m]) the depth comes
+  // down by (f - f_des) / stiffness instead, and x_ref keeps the last command's tangential
+  // lead: only the contact's share of the command goes, and what holds the finger against its
+  // own weight and the K cross terms stays (scaled, the gait thumb under the sphere dropped
+  // from 1.9 N to nothing and fell 6 mm off the surface).
   void StartForce(FingerLawState* s, const Vec3& tip, const Vec3& u, double f_des = 0.0,
-                  double f = 0.0) const;
+                  double f = 0.0, double stiffness = 0.0) const;
   // start of the position law: x_ref at the last command
   void StartPosition(FingerLawState* s, const Vec3& tip) const;
 

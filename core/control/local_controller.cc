@@ -1,5 +1,6 @@
 #include "core/control/local_controller.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 
 #include "core/control/moment_balance.h"
@@ -176,6 +177,16 @@ ForcePlan LocalManipulationController::PlanForces(
   return force_planner_.Plan(contacts, resultant);
 }
 
+double LocalManipulationController::ServoStiffness(Finger f, const JointVector& q,
+                                                   const Vec3& u) const {
+  if (config_.servo.kp <= 0 || u.isZero()) return 0.0;
+  const TipJacobian J = model_.Jacobian(f, HandModel::Slice(q, f));
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(J * J.transpose());
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return 0.0;
+  const double compliance = u.dot(ldlt.solve(u));  // u^T (J J^T)^-1 u
+  return compliance > 0 ? config_.servo.kp * compliance : 0.0;
+}
+
 LocalOutput LocalManipulationController::Step(
     const SensorFrame& frame, const ObjectTarget& object,
     const std::array<FingerAssignment, kNumFingers>& assignment) {
@@ -253,7 +264,10 @@ LocalOutput LocalManipulationController::Step(
     if (a.law != law_[i]) {
       if (a.law == PrimitiveKind::kPosition) composite_.StartPosition(&s, tip_[i]);
       if (a.law == PrimitiveKind::kComposite || a.law == PrimitiveKind::kHybrid)
-        composite_.StartForce(&s, tip_[i], u, f_des, f_meas);
+        composite_.StartForce(&s, tip_[i], u, f_des, f_meas,
+                              a.law == PrimitiveKind::kHybrid && config_.servo_release
+                                  ? ServoStiffness(f, frame.q, u)
+                                  : 0.0);
       law_[i] = a.law;
     }
 
@@ -299,8 +313,19 @@ LocalOutput LocalManipulationController::Step(
       HandModel::Place(f, r.q, &q_des_);
       fo.ik_residual = r.residual;
     }
+    // the servo feedforward of the explorer's tangential motion (ServoModel); q_des_ stays
+    // the IK's own solution (its next seed)
+    FingerJoints q_out = HandModel::Slice(q_des_, f);
+    const ServoModel& servo = config_.servo;
+    if (a.law == PrimitiveKind::kHybrid && config_.servo_feedforward && servo.kp > 0) {
+      const FingerJoints q = HandModel::Slice(frame.q, f);
+      q_out += (servo.damping * ik_.DlsStep(f, q, s.v_ref) +
+                servo.armature * ik_.DlsStep(f, q, s.a_ref)) /
+               servo.kp;
+      q_out = q_out.cwiseMax(model_.Lower(f)).cwiseMin(model_.Upper(f));
+    }
+    HandModel::Place(f, q_out, &out.q_desired);
   }
-  out.q_desired = q_des_;
   return out;
 }
 

@@ -24,6 +24,24 @@
 
 namespace inhand {
 
+// The hand's own joint servo (the robot's parameters, from the scenario's `hand:`, not the
+// object's): each joint is driven by tau = kp (q_des - q) against its damping and its rotor's
+// reflected inertia (armature). The tip sees the servo as the stiffness K = kp (J J^T)^-1,
+// strongly anisotropic (~200 N/m along the thumb's contact normal, ~900 N/m along the
+// others'), and the damping and inertia through the same (J J^T)^-1.
+//  - release (`servo_release`): a grip finger turning explorer drops its force to the set
+//    force by the depth (f - f_des) / (kp n^T (J J^T)^-1 n) (CompositeController::StartForce).
+//  - feedforward (`servo_feedforward`): the hybrid law's tangential reference motion (v_ref,
+//    a_ref; with CompositeConfig::slide_accel) is given the torques it needs,
+//        q_des = IK(x_cmd) + (damping J+ v_ref + armature J+ a_ref) / kp,
+//    so the servo's torque about its IK target is left to the force channel.
+// kp 0: unknown, both off.
+struct ServoModel {
+  double kp = 0.0;        // [N m / rad]
+  double damping = 0.0;   // [N m s / rad]
+  double armature = 0.0;  // [kg m^2]
+};
+
 struct LocalControllerConfig {
   PositionPlannerConfig position;
   ForcePlannerConfig force;
@@ -85,6 +103,11 @@ struct LocalControllerConfig {
   // hands over, the thumb's 1.9 -> 4.5 N, is then followed in ticks instead of the ~80 ms of
   // the integral against a ~150 N/m finger (Ki 0.08 m/(N s)).
   double servo_kp = 0.0;
+  // the same servo as the hand states it (app MakeController), not the block: servo_release,
+  // servo_feedforward (ServoModel)
+  ServoModel servo;
+  bool servo_release = false;      // see ServoModel
+  bool servo_feedforward = false;  // see ServoModel
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)
@@ -158,6 +181,8 @@ class LocalManipulationController {
   void UpdateSlip(const SensorFrame& frame, double dt);
   void UpdateVelocity(const SensorFrame& frame,
                       const std::array<FingerAssignment, kNumFingers>& assignment, double dt);
+  // the joint servo's tip stiffness along unit u, kp u^T (J J^T)^-1 u at q [N/m]; 0 unknown
+  double ServoStiffness(Finger f, const JointVector& q, const Vec3& u) const;
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
                        const Vec3& resultant, std::array<int, kNumFingers>* slot) const;

@@ -260,6 +260,9 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("max_speed", &k.max_speed, Range::OpenClosed(0, 5));
     if (p.reading()) k.slide_speed = k.max_speed;  // no slide_speed: as fast as max_speed
     p.Visit("slide_speed", &k.slide_speed, Range::OpenClosed(0, 5));
+    p.Visit("slide_accel", &k.slide_accel, Range::Closed(0, 1000));
+    p.Visit("servo_release", &l.servo_release);
+    p.Visit("servo_feedforward", &l.servo_feedforward);
     p.Visit("tangential_feedback", &k.tangential_feedback);
     p.Visit("max_retract_speed", &k.max_retract_speed, Range::Closed(0, 5));
   });

@@ -149,5 +149,72 @@ TEST(CompositeController, SwitchToASmallerForceScalesTheHeldDepth) {
   }
 }
 
+// a finger that also carries a load (its own weight, 0.4 N into the wall's direction away):
+// scaling the depth by f_des / f takes the load's share away too and the finger leaves the
+// wall; with the servo's stiffness known only the contact's share (f - f_des) / k goes
+TEST(CompositeController, ReleaseByTheServoStiffnessKeepsTheLoadShare) {
+  const CompositeController law;
+  for (const double stiffness : {0.0, 150.0}) {
+    SpringContact plant;
+    plant.load = 0.4;
+    FingerLawState s;
+    s.x_cmd = Vec3(plant.wall + 1.4 / plant.k, plant.tip.y() + 0.001, plant.tip.z());  // 1 N
+    plant.Step(s.x_cmd);
+    plant.tip.y() -= 0.001;  // the tip lags the command by 1 mm in the tangent plane
+    ASSERT_NEAR(plant.force, 1.0, 1e-9);
+    law.StartForce(&s, plant.tip, Vec3::UnitX(), 0.1, plant.force, stiffness);
+    if (stiffness > 0) {
+      EXPECT_NEAR(s.integral, (1.4 - 0.9) / plant.k, 1e-12);
+      // the tangential lead is kept: the tangential force does not change at the switch
+      EXPECT_NEAR(s.x_ref.y() - plant.tip.y(), 0.001, 1e-12);
+    } else {
+      EXPECT_NEAR(s.integral, 0.1 * 1.4 / plant.k, 1e-12);
+      EXPECT_TRUE(s.x_ref.isApprox(plant.tip));
+    }
+    // one tick at the set force (no P step), so the command is the start's own
+    const Vec3 x = law.Hybrid(&s, plant.tip, plant.tip, Vec3::UnitX(), 0.1, 0.1, 0.0);
+    plant.Step(Vec3(x.x(), plant.tip.y(), plant.tip.z()));
+    if (stiffness > 0) {
+      EXPECT_NEAR(plant.force, 0.1, 1e-6);
+    } else {
+      EXPECT_EQ(plant.force, 0.0);  // off the wall
+    }
+  }
+}
+
+// the hybrid reference's speed ramps at slide_accel instead of stepping, and reports the
+// velocity and acceleration it moved with (the servo feedforward's input)
+TEST(CompositeController, SlideAccelerationBoundsTheReference) {
+  CompositeConfig c;
+  c.tangent_gain = 10.0;
+  c.slide_speed = 0.08;
+  c.slide_accel = 1.0;
+  const CompositeController law(c);
+  FingerLawState s;
+  const Vec3 tip(0.1, 0, 0.05), goal(0.1, 0.02, 0.05);
+  s.x_cmd = tip;
+  law.StartForce(&s, tip, Vec3::UnitX());
+  const double dt = 0.002;
+  double v_last = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    law.Hybrid(&s, s.x_ref, goal, Vec3::UnitX(), 0.1, 0.1, dt);
+    const double v = s.v_ref.y();
+    EXPECT_LE(std::abs(v - v_last), c.slide_accel * dt + 1e-12);
+    EXPECT_NEAR(s.a_ref.y(), (v - v_last) / dt, 1e-9);
+    EXPECT_LE(v, c.slide_speed + 1e-12);
+    EXPECT_EQ(s.v_ref.x(), 0.0);  // tangential only
+    v_last = v;
+  }
+  EXPECT_NEAR(s.x_ref.y(), goal.y(), 1e-3);  // and it still gets there (0.6 s)
+  // without the bound the speed steps to its limit in one tick
+  CompositeConfig stepped = c;
+  stepped.slide_accel = 0.0;
+  FingerLawState t;
+  t.x_cmd = tip;
+  CompositeController(stepped).StartForce(&t, tip, Vec3::UnitX());
+  CompositeController(stepped).Hybrid(&t, tip, goal, Vec3::UnitX(), 0.1, 0.1, dt);
+  EXPECT_NEAR(t.v_ref.y(), c.slide_speed, 1e-12);
+}
+
 }  // namespace
 }  // namespace inhand
