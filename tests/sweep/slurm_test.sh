@@ -46,6 +46,22 @@ munged --force --key-file="$munge_dir/munge.key" --socket="$munge_dir/munge.sock
   --seed-file="$munge_dir/munged.seed"
 for _ in $(seq 50); do [ -S "$munge_dir/munge.socket" ] && break; sleep 0.1; done
 
+# Two free TCP ports for slurmctld and slurmd: fixed ports collide with a Slurm already running
+# here, or with the daemons of an earlier run of this test that was killed (ctest's timeout kills
+# the script, not the daemons it started), and the test then waits for a node that never comes up
+port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
+pick_port() {
+  local p
+  for _ in $(seq 100); do
+    p=$((20000 + RANDOM % 40000))
+    [ "$p" != "${ctld_port:-}" ] && port_free "$p" && { echo "$p"; return; }
+  done
+  echo "FAIL: no free TCP port found for Slurm" >&2
+  return 1
+}
+ctld_port="$(pick_port)"
+slurmd_port="$(pick_port)"
+
 cpus="$(nproc)"
 cat >"$work/slurm.conf" <<EOF
 ClusterName=inhandtest
@@ -60,8 +76,8 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 MpiDefault=none
 ReturnToService=2
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 StateSaveLocation=$work/state
 SlurmdSpoolDir=$work/spool
 SlurmctldPidFile=$work/slurmctld.pid
@@ -76,11 +92,13 @@ EOF
 export SLURM_CONF="$work/slurm.conf"
 slurmctld -f "$SLURM_CONF"
 slurmd -f "$SLURM_CONF" -N localhost
-for _ in $(seq 100); do
-  sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed|allocated)' && break
+node_up=0
+for _ in $(seq 150); do
+  sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed|allocated)' && { node_up=1; break; }
   sleep 0.2
 done
-sinfo
+sinfo || true
+[ "$node_up" -eq 1 ] || { echo "FAIL: the Slurm node did not come up within 30 s (ports $ctld_port, $slurmd_port)"; exit 1; }
 
 # a small sweep: 2 masses x 2 seeds, short runs, no figures
 sweep="$work/shared/sweep"
