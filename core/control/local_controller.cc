@@ -319,9 +319,8 @@ LocalOutput LocalManipulationController::Step(
     const ServoModel& servo = config_.servo;
     if (a.law == PrimitiveKind::kHybrid && config_.servo_feedforward && servo.kp > 0) {
       const FingerJoints q = HandModel::Slice(frame.q, f);
-      q_out += (servo.damping * ik_.DlsStep(f, q, s.v_ref) +
-                servo.armature * ik_.DlsStep(f, q, s.a_ref)) /
-               servo.kp;
+      // the DLS step is linear in the tip motion: one solve for both torques
+      q_out += ik_.DlsStep(f, q, servo.damping * s.v_ref + servo.armature * s.a_ref) / servo.kp;
       q_out = q_out.cwiseMax(model_.Lower(f)).cwiseMin(model_.Upper(f));
     }
     HandModel::Place(f, q_out, &out.q_desired);
