@@ -1,7 +1,7 @@
 # workbench tests: the simulation, scenarios, the run loop, the CLI
 add_executable(workbench_tests
   agreement_test.cc scenario_test.cc sim_test.cc trace_test.cc run_test.cc gait_test.cc
-  fig8_test.cc mujoco_guard.cc)
+  fig8_test.cc contact_slide_test.cc mujoco_guard.cc)
 target_link_libraries(workbench_tests PRIVATE inhand_workbench GTest::gtest_main)
 target_compile_definitions(workbench_tests PRIVATE
   INHAND_SOURCE_DIR="${INHAND_SOURCE_DIR}"
