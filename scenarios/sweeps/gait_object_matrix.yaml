@@ -3,8 +3,10 @@
 # controller configuration (scenarios/paper/gait_controller.yaml), only the object block
 # changing: one factor at a time around the paper's sphere (r 2.5 cm, 50 g, friction 1.0), the
 # ellipsoid and capsules of the local object matrix (about the sphere's extent along the
-# grasp), and the paper's cylinder (r 2.5 cm, h 9 cm, 80 g) about its axis (palm x) over noise
-# seeds 1-5. The README's gait-object table is this sweep's summary.md;
+# grasp, but capsule_y: r 2.2 cm, height 4 cm is the cylinder part, 8.4 cm long along the palm's
+# y, across the rotation axis; README gait-object note), and the paper's cylinder (r 2.5 cm,
+# h 9 cm, 80 g) about its axis (palm x) over noise seeds 1-5. The README's gait-object table is
+# this sweep's summary.md;
 # `ctest --preset long -R gait_object_matrix` runs it and asserts every row: outcome ok, no
 # drop, >= 2 pi about the commanded axis (x).
 #   ./inhand sweep scenarios/sweeps/gait_object_matrix.yaml
