@@ -36,7 +36,7 @@ void CompositeController::StartPosition(FingerLawState* s, const Vec3& tip) cons
 }
 
 Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f,
-                                       double dt, double compliance) const {
+                                       double dt, double compliance, const Vec3& push) const {
   if (u.isZero()) return Vec3::Zero();
   const double e = f_des - f;
   const double bound = config_.max_force_offset;
@@ -50,7 +50,7 @@ Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double 
   if (config_.max_retract_speed > 0)
     integration = std::max(integration, -config_.max_retract_speed * dt);
   s->integral = std::clamp(s->integral + integration + compliance * step, -bound, bound);
-  return u * std::clamp(config_.force_p * e + s->integral, -bound, bound);
+  return (push.isZero() ? u : push) * std::clamp(config_.force_p * e + s->integral, -bound, bound);
 }
 
 void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
@@ -59,14 +59,14 @@ void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
 
 Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff,
                                     const Vec3& dp_fb, const Vec3& u, double f_des, double f,
-                                    double dt, double compliance) const {
+                                    double dt, double compliance, const Vec3& push) const {
   // the position error's correction acts in the contact tangent plane only: along u the force
   // channel is in charge, and an integrated normal correction would wind up against its PI
   Vec3 fb = dp_fb;
   if (config_.tangential_feedback && !u.isZero()) fb -= u * u.dot(fb);
   s->x_ref += dp_ff + fb;
   BoundLead(s, tip);
-  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt, compliance);
+  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt, compliance, push);
   return s->x_cmd;
 }
 

@@ -72,9 +72,12 @@ class CompositeController {
   // @pre u is unit (or zero: no force channel)
   // dp_fb: the position channel's P correction (Kp applied by the planner), dp_ff the motion
   // compliance: the finger's compliance along u [m/N] (0: none); the force channel's depth
-  // then also moves by compliance x the change of f_des (the feedforward, see ForceChannel)
+  // then also moves by compliance x the change of f_des (the feedforward, see ForceChannel).
+  // push: the direction the force channel moves the command in, with push·u = 1 (zero: u);
+  // through an anisotropic finger stiffness K the depth along K⁻¹u gives a force along u
   Vec3 Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff, const Vec3& dp_fb,
-                 const Vec3& u, double f_des, double f, double dt, double compliance = 0.0) const;
+                 const Vec3& u, double f_des, double f, double dt, double compliance = 0.0,
+                 const Vec3& push = Vec3::Zero()) const;
   // @pre n is unit
   Vec3 Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal, const Vec3& n, double f_des,
               double f, double dt) const;
@@ -84,7 +87,7 @@ class CompositeController {
 
  private:
   Vec3 ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f, double dt,
-                    double compliance = 0.0) const;
+                    double compliance = 0.0, const Vec3& push = Vec3::Zero()) const;
   void BoundLead(FingerLawState* s, const Vec3& tip) const;
   CompositeConfig config_;
 };

@@ -286,11 +286,16 @@ LocalOutput LocalManipulationController::Step(
           dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
         double compliance = 0.0;
-        if (config_.servo_kp > 0) {
+        Vec3 push = Vec3::Zero();
+        if (config_.servo_kp > 0 || config_.stiffness_push > 0) {
           const TipJacobian J = model_.Jacobian(f, HandModel::Slice(frame.q, f));
-          compliance = (J.transpose() * u).squaredNorm() / config_.servo_kp;
+          const Vec3 cu = J * (J.transpose() * u);  // kp x the tip compliance times u
+          const double along = u.dot(cu);
+          if (config_.servo_kp > 0) compliance = along / config_.servo_kp;
+          if (config_.stiffness_push > 0 && along > 1e-12)
+            push = u + config_.stiffness_push * (cu / along - u);
         }
-        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt, compliance);
+        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt, compliance, push);
         commanded_[i] = dp_ff;  // the object motion this contact was asked to follow
         fo.direction = u;
         fo.force_desired = f_des;

@@ -108,6 +108,15 @@ struct LocalControllerConfig {
   ServoModel servo;
   bool servo_release = false;      // see ServoModel
   bool servo_feedforward = false;  // see ServoModel
+  // The force channel presses through the finger's stiffness. A depth d along u moves the
+  // servo targets so that a sticking tip pushes with K u d, K = kp (J Jᵀ)⁻¹ the tip stiffness
+  // (the IK's least-norm joint step): not along u where the finger is stiffer one way than
+  // another; the sensor reads only the normal part, the rest is friction nobody planned
+  // (measured before the release in the Fig. 8 grasp: the thumb's friction 1.7 of 1.85 N,
+  // 0.7 with the full correction). The command moves along p = u + s (J Jᵀ u / (uᵀ J Jᵀ u) - u)
+  // (the same depth along u); s = 1 gives a force along u for that stiffness model, s the share
+  // applied (the IK's damping and null-space pull make the real stiffness differ); 0: off.
+  double stiffness_push = 0.0;  // [-]
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)

@@ -78,6 +78,22 @@ TEST(CompositeController, FeedforwardThroughTheComplianceFollowsASetPointStep) {
   EXPECT_NEAR(ForceAfterStep(2.0 / 450.0, 1000), 3.0, 1e-3);
 }
 
+TEST(CompositeController, ForceChannelMovesAlongThePushDirection) {
+  // a push direction with p·u = 1: the same depth along u, the command moved along p
+  const CompositeController law;
+  FingerLawState s;
+  const Vec3 tip(0.1, 0, 0.05), u = Vec3::UnitX(), push(1.0, 0.5, 0.0);
+  s.x_cmd = tip;
+  law.StartForce(&s, tip, u);
+  FingerLawState t = s;
+  const Vec3 along = law.Composite(&s, tip, Vec3::Zero(), Vec3::Zero(), u, 1.0, 0.0, 0.002);
+  const Vec3 pushed =
+      law.Composite(&t, tip, Vec3::Zero(), Vec3::Zero(), u, 1.0, 0.0, 0.002, 0.0, push);
+  const double depth = (along - tip).dot(u);
+  EXPECT_GT(depth, 0.0);
+  EXPECT_TRUE((pushed - tip).isApprox(push * depth, 1e-12));
+}
+
 TEST(CompositeController, PositionChannelMovesTheReference) {
   const CompositeController law;
   FingerLawState s;
