@@ -2,9 +2,10 @@
 # task of gait_sphere.yaml: 2 pi about +x at a commanded 0.5 rad/s, 0.5 cm vision noise) with ONE gait
 # controller configuration (scenarios/paper/gait_controller.yaml), only the object block
 # changing: one factor at a time around the paper's sphere (r 2.5 cm, 50 g, friction 1.0), the
-# ellipsoid and capsules of the local object matrix (about the sphere's extent along the
-# grasp, but capsule_y: r 2.2 cm, height 4 cm is the cylinder part, 8.4 cm long along the palm's
-# y, across the rotation axis; README gait-object note), and the paper's cylinder (r 2.5 cm,
+# ellipsoid (semi-axes 2.5 x 3 x 2.2 cm, 6 cm long) and capsules of the same size along x and y
+# (issue 10: "ellipsoid and capsules ... of the same size"): r 2.2 cm, height 1.6 cm (the
+# cylinder part; 6.0 cm long in all). The local matrix's longer capsule (height 4 cm, 8.4 cm
+# long) along y drops in the gait: README gait-object note. The paper's cylinder (r 2.5 cm,
 # h 9 cm, 80 g) about its axis (palm x) over noise seeds 1-5. The README's gait-object table is
 # this sweep's summary.md;
 # `ctest --preset long -R gait_object_matrix` runs it and asserts every row: outcome ok, no
@@ -37,7 +38,7 @@ grids:
       label: [capsule_x, capsule_y]
       object.shape: [capsule, capsule]
       object.radius: [0.022, 0.022]
-      object.height: [0.04, 0.04]
+      object.height: [0.016, 0.016]
       object.rpy: [[0, 1.5707963267948966, 0], [1.5707963267948966, 0, 0]]
   # the paper's cylinder, its axis along the palm normal x, held with the grasp 1 cm from its
   # centre (its near end 5 cm from the palm)
