@@ -13,6 +13,10 @@ LocalManipulationController::LocalManipulationController(const HandModel& model,
       config_(config),
       position_planner_(config.position),
       force_planner_(config.force),
+      grip_solver_(GripSolverConfig{.mu = config.force.mu_min / config.force.friction_margin,
+                                    .edges = config.grip_edges,
+                                    .min_force = config.force.min_force,
+                                    .max_force = config.force.max_force}),
       composite_(config.composite),
       ik_(model_, config.ik),
       estimator_(config.estimator) {}
@@ -144,10 +148,14 @@ ForcePlan LocalManipulationController::PlanForces(
     PlannedContact c;
     c.point = contact_[i];
     if (a.law == PrimitiveKind::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
-    if (config_.normal_directions) c.direction = normal_[i];
+    if (config_.normal_directions || config_.grip_solver) c.direction = normal_[i];
     c.slip = slip_[i];
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
+  }
+  if (config_.grip_solver) {
+    const ForcePlan plan = SolveGrip(contacts, resultant);
+    if (plan.valid) return plan;
   }
   if (config_.normal_directions && config_.balance_moments) {
     // the normal forces the last plan pressed with (a new contact: the grip level)
@@ -175,6 +183,48 @@ ForcePlan LocalManipulationController::PlanForces(
       if (balance[k].adjustable) contacts[k].direction = u[k];
   }
   return force_planner_.Plan(contacts, resultant);
+}
+
+ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContact>& contacts,
+                                                 const Vec3& resultant) const {
+  ForcePlan plan;
+  std::vector<GripContact> grip(contacts.size());
+  int adjustable = 0;
+  double slip = 0.0;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const PlannedContact& c = contacts[k];
+    grip[k].point = c.point;
+    grip[k].normal = c.direction;
+    grip[k].fixed_force = c.fixed_force;
+    grip[k].min_force = config_.force.min_force * c.slip;
+    if (c.fixed_force < 0) {
+      ++adjustable;
+      slip += c.slip;
+      plan.centroid += c.point;
+    }
+  }
+  if (adjustable < 2) return plan;
+  plan.centroid /= adjustable;
+  // the load acts at the object: its moment about the centroid the solver balances about
+  const Vec3 moment = (estimator_.pose().translation() - plan.centroid).cross(resultant);
+  plan.grip_level = config_.force.grip_force * slip / adjustable;
+  const GripSolution s = grip_solver_.Solve(grip, resultant, moment, plan.grip_level);
+  plan.direction.resize(contacts.size());
+  plan.magnitude.resize(contacts.size());
+  plan.friction_load = resultant;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Vec3& f = s.force[k];
+    const Vec3 n = f.dot(grip[k].normal) > 0 ? grip[k].normal : Vec3(f.normalized());
+    // the finger pushes along the planned force; its sensor reads the normal part
+    plan.direction[k] = f.norm() > 1e-9 ? Vec3(f.normalized()) : n;
+    plan.magnitude[k] = s.normal[k];
+    plan.resultant_force += f;
+    plan.resultant_moment += (contacts[k].point - plan.centroid).cross(f);
+    plan.friction_load -= s.normal[k] * n;
+  }
+  plan.saturated = !s.feasible;
+  plan.valid = true;
+  return plan;
 }
 
 double LocalManipulationController::ServoStiffness(Finger f, const JointVector& q,

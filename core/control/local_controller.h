@@ -18,6 +18,7 @@
 #include "core/control/composite_controller.h"
 #include "core/control/finger_ik.h"
 #include "core/control/force_planner.h"
+#include "core/control/grip_solver.h"
 #include "core/control/pose_estimator.h"
 #include "core/control/position_planner.h"
 #include "core/model/hand_model.h"
@@ -117,6 +118,17 @@ struct LocalControllerConfig {
   // (the same depth along u); s = 1 gives a force along u for that stiffness model, s the share
   // applied (the IK's damping and null-space pull make the real stiffness differ); 0: off.
   double stiffness_push = 0.0;  // [-]
+  // The grip by friction feasibility (core/control/grip_solver.h): each grip contact's full
+  // force vector from the LP (S1)-(S5) on the sensed normals, the resultant R above and the
+  // load's moment (ô - c) x R about the contacts' centroid (ô the object centre estimate: the
+  // unknown load acts at the object), inside the assumed cone force.mu_min /
+  // force.friction_margin, normal parts in [min_force s_i, max_force], mean >= grip_force x
+  // the mean s_i. The finger presses along f_i / |f_i| until its sensed (normal) force reads
+  // n_i·f_i. A grasp the cones cannot balance is `saturated` (the least-residual forces).
+  // Replaces directions, moment/load balance and magnitudes of the force planner; off: the
+  // planner (G1-G2).
+  bool grip_solver = false;
+  int grip_edges = 4;  // sides of the friction pyramid [-]
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)
@@ -195,11 +207,14 @@ class LocalManipulationController {
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
                        const Vec3& resultant, std::array<int, kNumFingers>* slot) const;
+  // the plan of `contacts` by the grip solver (grip_solver); invalid with < 2 adjustable
+  ForcePlan SolveGrip(const std::vector<PlannedContact>& contacts, const Vec3& resultant) const;
 
   const HandModel model_;
   LocalControllerConfig config_;
   PositionPlanner position_planner_;
   ForcePlanner force_planner_;
+  GripSolver grip_solver_;
   CompositeController composite_;
   FingerIk ik_;
   PoseEstimator estimator_;

@@ -202,6 +202,8 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("load_balance", &l.balance_load);
   a.Visit("servo_kp", &l.servo_kp, Range::Closed(0, 1000));
   a.Visit("stiffness_push", &l.stiffness_push, Range::Closed(0, 1));
+  a.Visit("grip_solver", &l.grip_solver);
+  a.Visit("grip_edges", &l.grip_edges, Range::Closed(3, 16));
   a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
   a.Map("slip", [&](Archive& p) {
     p.Visit("speed", &l.slip_speed, Range::Closed(0, 10));

@@ -24,8 +24,12 @@ SensorFrame GraspFrame() {
   return s;
 }
 
+// range(0): 1 = the grip solver (LP, core/control/grip_solver.h), range(1) its pyramid sides
 void BM_LocalControllerTick(benchmark::State& state) {
-  LocalManipulationController local(testing::Hand(), LocalControllerConfig{});
+  LocalControllerConfig config;
+  config.grip_solver = state.range(0) != 0;
+  config.grip_edges = static_cast<int>(state.range(1));
+  LocalManipulationController local(testing::Hand(), config);
   SensorFrame s = GraspFrame();
   local.Reset(s);
   std::array<FingerAssignment, kNumFingers> a{};
@@ -45,7 +49,24 @@ void BM_LocalControllerTick(benchmark::State& state) {
     benchmark::DoNotOptimize(local.Step(s, target, a));
   }
 }
-BENCHMARK(BM_LocalControllerTick);
+BENCHMARK(BM_LocalControllerTick)->Args({0, 4})->Args({1, 4})->Args({1, 8});
+
+// the grip solver alone: a 3-finger grasp of a 150 g sphere plus an explorer
+void BM_GripSolver(benchmark::State& state) {
+  const Vec3 o(0.085, 0, 0.055);
+  std::vector<GripContact> c(4);
+  const Vec3 d[4] = {{0.2, 0, -1}, {-0.3, 0.5, 1}, {-0.3, -0.5, 1}, {1, 0, 0}};
+  for (int i = 0; i < 4; ++i) {
+    c[i].point = o + 0.025 * d[i].normalized();
+    c[i].normal = -d[i].normalized();
+  }
+  c[3].fixed_force = 0.1;
+  const GripSolver solver({.edges = static_cast<int>(state.range(0))});
+  const Vec3 R(0, 0, 1.47);
+  const Vec3 M = (o - (c[0].point + c[1].point + c[2].point) / 3).cross(R);
+  for (auto _ : state) benchmark::DoNotOptimize(solver.Solve(c, R, M, 1.0));
+}
+BENCHMARK(BM_GripSolver)->Arg(4)->Arg(8);
 
 void BM_ManipulationControllerTick(benchmark::State& state) {
   ManipulationConfig c;

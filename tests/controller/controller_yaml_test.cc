@@ -117,5 +117,13 @@ TEST(ControllerYaml, TheEstimatorsAssumedVisionNoiseIsOneSigmaOrOnePerPalmAxis) 
   EXPECT_NE(d.find("controller.estimator.innovation_time"), std::string::npos) << d;
 }
 
+TEST(ControllerYaml, TheGripSolverIsAnOptionWithABoundedPyramid) {
+  EXPECT_EQ(Error(std::string(kGrasp) + "grip_solver: true\ngrip_edges: 8\n"), "");
+  const std::string e = Error(std::string(kGrasp) + "grip_solver: true\ngrip_edges: 2\n");
+  EXPECT_NE(e.find("task.yaml:5: controller.grip_edges"), std::string::npos) << e;
+  const std::string b = Error(std::string(kGrasp) + "grip_solver: maybe\n");
+  EXPECT_NE(b.find("task.yaml:4: controller.grip_solver"), std::string::npos) << b;
+}
+
 }  // namespace
 }  // namespace inhand::scenario
