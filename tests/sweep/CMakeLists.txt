@@ -27,6 +27,13 @@ add_test(NAME object_matrix
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
 set_tests_properties(object_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE)
 
+# the heavy rows (150 g, 250 g) with the grip solver and its take-up set hold within the object
+# matrix's bounds (scenarios/sweeps/grip_solver_heavy.yaml; two runs, seconds)
+add_test(NAME grip_solver_heavy
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
+set_tests_properties(grip_solver_heavy PROPERTIES LABELS "sweep" TIMEOUT 300
+  ENVIRONMENT OBJECT_MATRIX=grip_solver_heavy)
+
 # the gait object matrix of issue 10, every row asserted (a few minutes; label long)
 add_test(NAME gait_object_matrix
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gait_object_matrix_test.sh ${sweep_args})

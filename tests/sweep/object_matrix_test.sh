@@ -4,9 +4,10 @@
 # <= 0.02 rad noise-free, <= 0.03 rad with vision noise; final error <= 0.01 rad noise-free;
 # the worst finger's grip-force RMS error <= 20 % of its desired force. Prints every row.
 #   tests/sweep/object_matrix_test.sh path/to/inhand SOURCE_DIR [-j N]
+# OBJECT_MATRIX=NAME: another sweep of the same task (scenarios/sweeps/NAME.yaml), same rows.
 set -euo pipefail
 . "$(dirname "$0")/matrix_lib.sh"
-run_matrix local_object_matrix "$@"
+run_matrix "${OBJECT_MATRIX:-local_object_matrix}" "$@"
 awk -F, "$rows_awk"'
   {
     noisy = col["noise"] && $col["noise"] != ""

@@ -1,0 +1,25 @@
+# The heavy rows of the local object matrix (local_object_matrix.yaml: the Fig. 8 task, one
+# controller file) with the friction-feasibility grip (controller.grip_solver,
+# core/control/grip_solver.h) and the load take-up it needs (README, mass note): 150 g and
+# 250 g hold within the matrix's bounds. Not the default set: on the whole matrix it leaves
+# 200 g, box and rounded box out of bounds (README). `ctest -R grip_solver_heavy` asserts the
+# rows with the matrix test's thresholds (tests/sweep/object_matrix_test.sh).
+scenario: ../paper/fig8_object.yaml
+name: grip_solver_heavy
+set:
+  outputs.video: false
+  controller.grip_solver: true
+  controller.stiffness_push: 1
+  controller.servo_kp: 2
+  controller.max_force: 4.5
+  controller.composite.max_force_offset: 0.06
+  controller.position.max_resultant: 4
+  controller.position.resultant_d: 20
+  controller.position.uptake_time: 0.05
+metrics:
+  - orientation.rms_error_rad
+  - orientation.final_error_rad
+  - max_displacement_after_release_m
+  - fingers.worst.grip_force_rms_error_rel
+grids:
+  - object.mass: [0.15, 0.25]
