@@ -56,6 +56,17 @@ int Simplex(RowMatrix* tableau, std::vector<int>* basis, int max_pivots, int bla
 
 }  // namespace
 
+Vec3 GripSolver::Centroid(const std::vector<GripContact>& contacts) {
+  Vec3 c = Vec3::Zero();
+  int na = 0;
+  for (const GripContact& g : contacts) {
+    if (g.fixed_force >= 0) continue;
+    c += g.point;
+    ++na;
+  }
+  return na > 0 ? Vec3(c / na) : c;
+}
+
 GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const Vec3& resultant,
                                const Vec3& moment, double level) const {
   const GripSolverConfig& k = config_;
@@ -67,14 +78,11 @@ GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const V
   Vec3 all = Vec3::Zero();
   for (int i = 0; i < n; ++i) {
     all += contacts[i].point;
-    if (contacts[i].fixed_force < 0) {
-      adjustable.push_back(i);
-      out.centroid += contacts[i].point;
-    }
+    if (contacts[i].fixed_force < 0) adjustable.push_back(i);
   }
   const int na = static_cast<int>(adjustable.size());
   if (n > 0) all /= n;
-  if (na > 0) out.centroid /= na;
+  out.centroid = Centroid(contacts);
   const Vec3 c = out.centroid;
   std::vector<Vec3> normal(n);
   for (int i = 0; i < n; ++i) {

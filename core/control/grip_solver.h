@@ -75,6 +75,9 @@ class GripSolver {
   GripSolution Solve(const std::vector<GripContact>& contacts, const Vec3& resultant,
                      const Vec3& moment, double level = 0.0) const;
   const GripSolverConfig& config() const { return config_; }
+  // the centroid of the adjustable contacts (no set force), about which Solve takes `moment`;
+  // zero with none
+  static Vec3 Centroid(const std::vector<GripContact>& contacts);
 
  private:
   GripSolverConfig config_;

@@ -200,11 +200,10 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
     if (c.fixed_force < 0) {
       ++adjustable;
       slip += c.slip;
-      plan.centroid += c.point;
     }
   }
   if (adjustable < 2) return plan;
-  plan.centroid /= adjustable;
+  plan.centroid = GripSolver::Centroid(grip);
   // the load acts at the object: its moment about the centroid the solver balances about
   const Vec3 moment = (estimator_.pose().translation() - plan.centroid).cross(resultant);
   plan.grip_level = config_.force.grip_force * slip / adjustable;
