@@ -2,7 +2,7 @@
 # 0 -> 0.2 -> 0 rad about x, scenarios/paper/fig8_object.yaml) with ONE controller file
 # (scenarios/paper/local_controller.yaml), only the object block (and the sensors' noise)
 # changing: one factor at a time around the paper's sphere (r 2.5 cm, 50 g, friction 1.0),
-# other shapes, vision noise x seeds 1-5, and a combination. The README's table is this
+# other shapes, vision noise x seeds 1-5, and a combination. The table in docs/robustness.md is this
 # sweep's summary.md; `ctest --preset long -R object_matrix` runs it and asserts every row:
 # outcome ok, orientation RMS <= 0.02 rad noise-free / <= 0.03 rad with noise, final error
 # <= 0.01 rad noise-free, worst finger's grip-force RMS error <= 20 % of desired.
