@@ -54,7 +54,7 @@ hand:
   # at most (3 pi / 16) mu a N = 0.59 mu a N, i.e. pad_torsional = (3 pi / 16) a: 0.0012 for a
   # 2 mm patch (0.0008-0.0015 over 0.5-3 N), about a quarter of the 0.005 here.
   # The default stays at 0.005 (the value before this parameter) because the controllers still
-  # lean on it (docs/status.md, "Torsional friction sized to the contact patch"): with 0.0012 the object
+  # lean on it (docs/status.md, "Torsional friction ..."): with 0.0012 the object
   # matrix also holds 150 g, but the gait drops 150 g, the ellipsoid and the 9 cm cylinder
   # (seeds 1, 4) of its object matrix and one axis-matrix run, and the cylinder's gait slows to
   # 0.27 rad/s: in S5 (T away) the off-centre weight's moment about the F-R axis (~12 N mm) is

@@ -1,6 +1,6 @@
 # Robustness of the finger gait about any axis (scenarios/paper/gait_sphere.yaml: the 2.5 cm,
 # 50 g sphere turned 2 pi about a commanded palm axis, 0.5 cm vision noise) over the axis x
-# seeds, one gait controller configuration for all. The gait-axis table of docs/robustness.md is this
+# seeds, one gait controller configuration for all. Its table in docs/robustness.md is this
 # sweep's summary.md:
 #   ./inhand sweep scenarios/sweeps/gait_axis_matrix.yaml
 # Seeds 1-5, as the ctest matrix (ctest --preset long -R GaitMatrix) that checks them against

@@ -5,8 +5,8 @@
 # ellipsoid (semi-axes 2.5 x 3 x 2.2 cm, 6 cm long) and capsules of the same size along x and y
 # (issue 10: "ellipsoid and capsules ... of the same size"): r 2.2 cm, height 1.6 cm (the
 # cylinder part; 6.0 cm long in all). The local matrix's longer capsule (height 4 cm, 8.4 cm
-# long) along y drops in the gait: docs/robustness.md, gait-object note. The paper's cylinder (r 2.5 cm,
-# h 9 cm, 80 g) about its axis (palm x) over noise seeds 1-5. The gait-object table of docs/robustness.md is
+# long) along y drops in the gait: docs/robustness.md. The paper's cylinder (r 2.5 cm,
+# h 9 cm, 80 g) about its axis (palm x) over noise seeds 1-5. Its docs/robustness.md table is
 # this sweep's summary.md;
 # `ctest --preset long -R gait_object_matrix` runs it and asserts every row: outcome ok, no
 # drop, >= 2 pi about the commanded axis (x).

@@ -1,5 +1,5 @@
 # Robustness of the regrasp finger gait (Fig. 10: S1 S2 S1 S3 S1 S4 S1 S5 S1, 4 x 10 deg
-# about x) over vision noise x seeds, the controller untouched. The gait table of docs/robustness.md is
+# about x) over vision noise x seeds, the controller untouched. Its docs/robustness.md table is
 # this sweep's summary.md:
 #   ./inhand sweep scenarios/sweeps/gait_seed_matrix.yaml
 # The gait has only the regrasp task about x today. Once it turns about other axes, add the

@@ -1,9 +1,9 @@
 # The heavy rows of the local object matrix (local_object_matrix.yaml: the Fig. 8 task, one
 # controller file) with the friction-feasibility grip (controller.grip_solver,
-# core/control/grip_solver.h) and the load take-up it needs (docs/status.md, the local object matrix): 150 g and
+# core/control/grip_solver.h) and the load take-up it needs (docs/status.md): 150 g and
 # 250 g hold within the matrix's bounds. Not the default set: on the whole matrix it leaves
-# 200 g, box and rounded box out of bounds (docs/status.md). `ctest -R grip_solver_heavy` asserts the
-# rows with the matrix test's thresholds (tests/sweep/object_matrix_test.sh).
+# 200 g, box and rounded box out of bounds (docs/status.md). `ctest -R grip_solver_heavy`
+# asserts the rows with the matrix test's thresholds (tests/sweep/object_matrix_test.sh).
 scenario: ../paper/fig8_object.yaml
 name: grip_solver_heavy
 set:
