@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/control/moment_balance.h"
+#include "core/control/servo_force.h"
 
 namespace inhand {
 
@@ -23,7 +24,8 @@ LocalManipulationController::LocalManipulationController(const HandModel& model,
 
 void LocalManipulationController::Reset(const SensorFrame& frame) {
   q_des_ = frame.q.cwiseMax(model_.Lower()).cwiseMin(model_.Upper());
-  posture_ = q_des_;
+  posture_ = q_servo_ = q_des_;
+  tangent_offset_.fill(Vec3::Zero());
   last_t_ = frame.t;
   estimator_.Reset();
   resultant_integral_ = load_ = velocity_ = Vec3::Zero();
@@ -226,6 +228,32 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
   return plan;
 }
 
+void LocalManipulationController::TangentialErrors(
+    const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment,
+    const ForcePlan& plan, const std::array<int, kNumFingers>& slot,
+    std::array<bool, kNumFingers>* active, std::array<Vec3, kNumFingers>* error) const {
+  std::array<Vec3, kNumFingers> point{};
+  for (Finger f : kAllFingers) {
+    const int i = Index(f), k = slot[i];
+    const TactileReading& tac = frame.tactile[i];
+    const Vec3& n = normal_[i];
+    if (k < 0 || assignment[i].law != PrimitiveKind::kComposite || !tac.in_contact || n.isZero())
+      continue;
+    const Vec3& u = plan.direction[k];
+    if (u.dot(n) <= 0.1) continue;
+    // the planned force on the object: its normal part is what the sensor is to read
+    const Vec3 planned = plan.magnitude[k] / u.dot(n) * u;
+    const Vec3 estimate =
+        ServoContactForce(model_, f, HandModel::Slice(frame.q, f), HandModel::Slice(q_servo_, f),
+                          config_.servo.kp, tac.point);
+    (*error)[i] = TangentialError(planned, estimate, n);
+    point[i] = tac.point;
+    (*active)[i] = true;
+  }
+  if (!config_.tangential_moment)
+    RemoveTangentialMoment(estimator_.pose().translation(), point, normal_, *active, error);
+}
+
 double LocalManipulationController::ServoStiffness(Finger f, const JointVector& q,
                                                    const Vec3& u) const {
   if (config_.servo.kp <= 0 || u.isZero()) return 0.0;
@@ -277,6 +305,10 @@ LocalOutput LocalManipulationController::Step(
   LocalOutput out;
   std::array<int, kNumFingers> slot;
   out.plan = PlanForces(frame, assignment, resultant, &slot);
+  std::array<bool, kNumFingers> tangential{};
+  std::array<Vec3, kNumFingers> tangent_error{};
+  if (config_.tangential_gain > 0 && config_.servo.kp > 0 && out.plan.valid)
+    TangentialErrors(frame, assignment, out.plan, slot, &tangential, &tangent_error);
 
   for (Finger f : kAllFingers) {
     const int i = Index(f);
@@ -334,17 +366,32 @@ LocalOutput LocalManipulationController::Step(
           dp_ff = PositionPlanner::Displacement(object.estimate, m_ff, p);
           dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
+        // the tangential loop (servo_force.h): the force channel along the sensed normal, the
+        // planned friction by the offset
+        const Vec3 channel = tangential[i] ? normal_[i] : u;
         double compliance = 0.0;
         Vec3 push = Vec3::Zero();
+        const bool need_j = config_.servo_kp > 0 || config_.stiffness_push > 0 || tangential[i];
+        const TipJacobian J =
+            need_j ? model_.Jacobian(f, HandModel::Slice(frame.q, f)) : TipJacobian::Zero();
         if (config_.servo_kp > 0 || config_.stiffness_push > 0) {
-          const TipJacobian J = model_.Jacobian(f, HandModel::Slice(frame.q, f));
-          const Vec3 cu = J * (J.transpose() * u);  // kp x the tip compliance times u
-          const double along = u.dot(cu);
+          const Vec3 cu = J * (J.transpose() * channel);  // kp x the tip compliance times u
+          const double along = channel.dot(cu);
           if (config_.servo_kp > 0) compliance = along / config_.servo_kp;
           if (config_.stiffness_push > 0 && along > 1e-12)
-            push = u + config_.stiffness_push * (cu / along - u);
+            push = channel + config_.stiffness_push * (cu / along - channel);
         }
-        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, u, f_des, f_meas, dt, compliance, push);
+        composite_.Composite(&s, tip_[i], dp_ff, dp_fb, channel, f_des, f_meas, dt, compliance,
+                             push);
+        if (tangential[i]) {
+          tangent_offset_[i] = TangentialForceStep(tangent_offset_[i], tangent_error[i], normal_[i],
+                                                   J, config_.servo.kp, config_.tangential_gain, dt,
+                                                   config_.tangential_max_offset);
+        } else {
+          // no plan or no contact: the offset goes at the loop's own rate
+          tangent_offset_[i] *= std::max(0.0, 1.0 - config_.tangential_gain * dt);
+        }
+        s.x_cmd += tangent_offset_[i];
         commanded_[i] = dp_ff;  // the object motion this contact was asked to follow
         fo.direction = u;
         fo.force_desired = f_des;
@@ -356,6 +403,7 @@ LocalOutput LocalManipulationController::Step(
         fo.force_desired = f_des;
         break;
     }
+    if (a.law != PrimitiveKind::kComposite) tangent_offset_[i].setZero();
     if (!u.isZero()) direction_[i] = u;
     fo.x_cmd = s.x_cmd;
     gripping_[i] = a.law == PrimitiveKind::kComposite && tac.in_contact;
@@ -379,6 +427,7 @@ LocalOutput LocalManipulationController::Step(
     }
     HandModel::Place(f, q_out, &out.q_desired);
   }
+  q_servo_ = out.q_desired;
   return out;
 }
 

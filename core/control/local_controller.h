@@ -129,6 +129,20 @@ struct LocalControllerConfig {
   // planner (G1-G2).
   bool grip_solver = false;
   int grip_edges = 4;  // sides of the friction pyramid [-]
+  // The tangential force loop (core/control/servo_force.h states the law): a grip contact's
+  // planned force f_i = ν_i u_i / (u_i·n_i) (the grip solver: the full vector inside the
+  // assumed cone) is delivered in full. The force channel presses along the sensed normal n_i
+  // to the tactile reading ν_i, and the friction part (I - n nᵀ) f_i is closed on the joint
+  // servo's force estimate (J_c J_cᵀ)⁻¹ J_c kp (q_s - q) by a tangential offset of the command,
+  // at tangential_gain [1/s] through the tip compliance J Jᵀ / kp, bounded by
+  // tangential_max_offset. The weight the plan puts on friction is then commanded friction, not
+  // the position channel's lead through the stiffness. Needs the hand's servo gain (servo.kp);
+  // 0: off (the tangential part is whatever the position channel presses).
+  double tangential_gain = 0.0;         // k_t [1/s]
+  double tangential_max_offset = 0.01;  // [m]
+  // the loop closes the errors' moment about the object centre estimate too (servo_force.h:
+  // by default it is left to the position channel's stiffness)
+  bool tangential_moment = false;
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)
@@ -202,6 +216,12 @@ class LocalManipulationController {
   void UpdateSlip(const SensorFrame& frame, double dt);
   void UpdateVelocity(const SensorFrame& frame,
                       const std::array<FingerAssignment, kNumFingers>& assignment, double dt);
+  // the tangential loop's contacts and their errors (servo_force.h), this tick's plan
+  void TangentialErrors(const SensorFrame& frame,
+                        const std::array<FingerAssignment, kNumFingers>& assignment,
+                        const ForcePlan& plan, const std::array<int, kNumFingers>& slot,
+                        std::array<bool, kNumFingers>* active,
+                        std::array<Vec3, kNumFingers>* error) const;
   // the joint servo's tip stiffness along unit u, kp u^T (J J^T)^-1 u at q [N/m]; 0 unknown
   double ServoStiffness(Finger f, const JointVector& q, const Vec3& u) const;
   ForcePlan PlanForces(const SensorFrame& frame,
@@ -237,6 +257,9 @@ class LocalManipulationController {
   std::array<Vec3, kNumFingers> tip_point_{};
   std::array<bool, kNumFingers> tip_point_valid_{};
   std::array<double, kNumFingers> slip_speed_{}, slip_{};
+  // tangential force loop: the servo targets sent last tick (q_s) and each finger's offset δ
+  JointVector q_servo_ = JointVector::Zero();
+  std::array<Vec3, kNumFingers> tangent_offset_{};
   double last_t_ = 0.0;
 };
 

@@ -134,6 +134,17 @@ void HandModel::TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p,
   for (int j = 0; j < kJointsPerFinger; ++j) J->col(j) = axis[j].cross(*p - at[j]);
 }
 
+TipJacobian HandModel::PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const {
+  const Chain& c = chains_[Index(f)];
+  TipJacobian J;
+  Pose x = Pose::Identity();
+  for (int j = 0; j < kJointsPerFinger; ++j) {
+    x = x * JointMotion(c.joints[j], q[j]);
+    J.col(j) = (x.linear() * c.joints[j].axis).cross(point - x.translation());
+  }
+  return J;
+}
+
 TipJacobian HandModel::Jacobian(Finger f, const FingerJoints& q) const {
   Vec3 p;
   TipJacobian J;

@@ -47,6 +47,9 @@ class HandModel {
   TipJacobian Jacobian(Finger f, const FingerJoints& q) const;
   // both in one pass
   void TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p, TipJacobian* J) const;
+  // d point / dq of a point fixed to the tip link, given where it is at q (palm frame): a
+  // contact point on the fingertip
+  TipJacobian PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const;
 
   double tip_radius(Finger f) const { return chains_[Index(f)].tip_radius; }
   FingerJoints Lower(Finger f) const;

@@ -125,5 +125,15 @@ TEST(ControllerYaml, TheGripSolverIsAnOptionWithABoundedPyramid) {
   EXPECT_NE(b.find("task.yaml:4: controller.grip_solver"), std::string::npos) << b;
 }
 
+TEST(ControllerYaml, TheTangentialForceLoopHasAGainABoundAndAMomentSwitch) {
+  EXPECT_EQ(Error(std::string(kGrasp) +
+                  "tangential_gain: 20\ntangential_max_offset: 0.01\ntangential_moment: true\n"),
+            "");
+  const std::string e = Error(std::string(kGrasp) + "tangential_gain: -1\n");
+  EXPECT_NE(e.find("task.yaml:4: controller.tangential_gain"), std::string::npos) << e;
+  const std::string b = Error(std::string(kGrasp) + "tangential_max_offset: 0\n");
+  EXPECT_NE(b.find("task.yaml:4: controller.tangential_max_offset"), std::string::npos) << b;
+}
+
 }  // namespace
 }  // namespace inhand::scenario
