@@ -4,7 +4,6 @@
 #include <algorithm>
 
 #include "core/control/moment_balance.h"
-#include "core/control/servo_force.h"
 
 namespace inhand {
 
@@ -250,8 +249,8 @@ void LocalManipulationController::TangentialErrors(
     point[i] = tac.point;
     (*active)[i] = true;
   }
-  if (!config_.tangential_moment)
-    RemoveTangentialMoment(estimator_.pose().translation(), point, normal_, *active, error);
+  RemoveTangentialWrench(config_.tangential_part, estimator_.pose().translation(), point, normal_,
+                         *active, error);
 }
 
 double LocalManipulationController::ServoStiffness(Finger f, const JointVector& q,

@@ -21,6 +21,7 @@
 #include "core/control/grip_solver.h"
 #include "core/control/pose_estimator.h"
 #include "core/control/position_planner.h"
+#include "core/control/servo_force.h"
 #include "core/model/hand_model.h"
 
 namespace inhand {
@@ -140,9 +141,9 @@ struct LocalControllerConfig {
   // 0: off (the tangential part is whatever the position channel presses).
   double tangential_gain = 0.0;         // k_t [1/s]
   double tangential_max_offset = 0.01;  // [m]
-  // the loop closes the errors' moment about the object centre estimate too (servo_force.h:
-  // by default it is left to the position channel's stiffness)
-  bool tangential_moment = false;
+  // what the loop closes of the tangential errors (servo_force.h): by default the resultant
+  // and the squeeze, the moment about the object centre estimate left to the stiffness
+  TangentialPart tangential_part = TangentialPart::kForce;
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)

@@ -1,6 +1,8 @@
 #include "core/control/servo_force.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 
 namespace inhand {
 
@@ -18,32 +20,39 @@ Vec3 TangentialError(const Vec3& planned, const Vec3& estimate, const Vec3& n) {
   return e - n * n.dot(e);
 }
 
-void RemoveTangentialMoment(const Vec3& centre, const std::array<Vec3, kNumFingers>& point,
+void RemoveTangentialWrench(TangentialPart part, const Vec3& centre,
+                            const std::array<Vec3, kNumFingers>& point,
                             const std::array<Vec3, kNumFingers>& normal,
                             const std::array<bool, kNumFingers>& active,
                             std::array<Vec3, kNumFingers>* error) {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Vec3 m = Vec3::Zero();
-  std::array<Eigen::Matrix3d, kNumFingers> cross;
+  if (part == TangentialPart::kAll) return;
+  // rows of G: the resultant's (kInternal only) and the moment's, on the stacked errors
+  constexpr int kN = 3 * kNumFingers;
+  const int first = part == TangentialPart::kInternal ? 0 : 3;
+  Eigen::Matrix<double, 6, kN> G = Eigen::Matrix<double, 6, kN>::Zero();
+  Eigen::Matrix<double, kN, 1> e = Eigen::Matrix<double, kN, 1>::Zero();
   for (int i = 0; i < kNumFingers; ++i) {
     if (!active[i]) continue;
     const Vec3 r = point[i] - centre;
-    cross[i] << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;  // [r]ₓ
+    Eigen::Matrix3d cross;
+    cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;  // [r]ₓ
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - normal[i] * normal[i].transpose();
-    A += cross[i].transpose() * P * cross[i];
-    m += r.cross((*error)[i]);
+    G.block<3, 3>(0, 3 * i) = P;
+    G.block<3, 3>(3, 3 * i) = cross * P;
+    e.segment<3>(3 * i) = (*error)[i];
   }
-  // a moment the contacts cannot make (fewer than two, or all on one line) stays
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
-  if (ldlt.info() != Eigen::Success || A.trace() <= 0) return;
-  const double floor = 1e-9 * A.trace();
-  if ((ldlt.vectorD().array() <= floor).any()) return;
-  const Vec3 a = ldlt.solve(m);
-  for (int i = 0; i < kNumFingers; ++i) {
-    if (!active[i]) continue;
-    const Vec3 w = -cross[i] * a;  // a x r
-    (*error)[i] -= w - normal[i] * normal[i].dot(w);
-  }
+  const int rows = 6 - first;
+  const Eigen::MatrixXd Gs = G.bottomRows(rows);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Gs * Gs.transpose());
+  const Eigen::VectorXd lambda = eig.eigenvalues();
+  const double floor = 1e-9 * std::max(1e-300, lambda.maxCoeff());
+  const Eigen::VectorXd y = eig.eigenvectors().transpose() * (Gs * e);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(rows);
+  for (int k = 0; k < rows; ++k)
+    if (lambda[k] > floor) z[k] = y[k] / lambda[k];
+  e -= Gs.transpose() * (eig.eigenvectors() * z);
+  for (int i = 0; i < kNumFingers; ++i)
+    if (active[i]) (*error)[i] = e.segment<3>(3 * i);
 }
 
 Vec3 TangentialForceStep(const Vec3& offset, const Vec3& error, const Vec3& n, const TipJacobian& J,

@@ -28,17 +28,20 @@
 // (mu_min / friction_margin) keeps the target inside the assumed one.
 //
 // What is closed. The tangential errors e_t,i of the contacts together are a resultant, a
-// moment about the object centre estimate ô and an internal (squeeze) part. The moment part is
-// left out (unless `tangential_moment`): the plan's moment is only the load's (zero about ô),
-// and the moment that turns the object against what resists it (the pads' torsion, the tips'
-// twist) is the position channel's, pressed through the fingers' stiffness as the paper's
-// composite law does; an integral on it takes that stiffness away (measured: the Fig. 8 sphere
-// tracks at 0.16 rad RMS with it closed at k_t 20, 0.003 without the loop). The least-norm
-// set of tangential vectors w_i = P_i (a x r_i) (r_i = p_i - ô) with the errors' moment
-// m = Σ r_i x e_t,i is removed, A a = m with A = Σ [r_i]ₓᵀ P_i [r_i]ₓ:
-//     e'_t,i = e_t,i - P_i (a x r_i)
-// so the loop closes the resultant and the squeeze, the weight's share and the wind-up.
-//
+// moment about the object centre estimate ô and an internal (squeeze) part; `part` says which
+// the loop closes (TangentialPart). The rest is removed from the errors as the least-norm set of
+// tangential vectors that makes it, w_i = P_i (b + a x r_i) (r_i = p_i - ô): with G the
+// tangential grasp map (rows Σ w_i and Σ r_i x w_i, those of the parts left out),
+//     e' = e - Gᵀ (G Gᵀ)⁺ G e
+// (a wrench the contacts cannot make, fewer than two or all on one line, stays in e).
+//  - the moment is the position channel's by default: the plan's moment is only the load's
+//    (zero about ô), and the moment that turns the object against what resists it (the pads'
+//    torsion, the tips' twist) is pressed through the fingers' stiffness as the paper's
+//    composite law does; an integral on it takes that stiffness away (measured: the Fig. 8
+//    sphere tracks at 0.16 rad RMS with it closed at k_t 20, 0.0034 left out).
+//  - `internal` leaves the resultant to the stiffness too: the loop then only removes the
+//    squeeze nobody planned (the pre-release stress, the x wind-up's internal part).
+
 // inputs: the hand model, sensed q, last servo targets q_s, kp, sensed contact point and
 // normal, the planned force. outputs: f̂; the new offset δ.
 #pragma once
@@ -57,8 +60,16 @@ Vec3 ServoContactForce(const HandModel& model, Finger f, const FingerJoints& q,
 // the tangential error (I - n nᵀ)(planned - estimate) [N]; @pre n unit
 Vec3 TangentialError(const Vec3& planned, const Vec3& estimate, const Vec3& n);
 
-// removes the errors' moment about `centre` (above) from the active contacts' errors
-void RemoveTangentialMoment(const Vec3& centre, const std::array<Vec3, kNumFingers>& point,
+// what the loop closes of the contacts' tangential errors (above)
+enum class TangentialPart {
+  kAll,       // every tangential error
+  kForce,     // the resultant and the squeeze; the moment about ô left to the stiffness
+  kInternal,  // the squeeze only
+};
+
+// removes from the active contacts' errors the parts `part` does not close (above)
+void RemoveTangentialWrench(TangentialPart part, const Vec3& centre,
+                            const std::array<Vec3, kNumFingers>& point,
                             const std::array<Vec3, kNumFingers>& normal,
                             const std::array<bool, kNumFingers>& active,
                             std::array<Vec3, kNumFingers>* error);

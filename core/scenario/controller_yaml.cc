@@ -206,7 +206,10 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("grip_edges", &l.grip_edges, Range::Closed(3, 16));
   a.Visit("tangential_gain", &l.tangential_gain, Range::Closed(0, 1000));
   a.Visit("tangential_max_offset", &l.tangential_max_offset, Range::OpenClosed(0, 0.1));
-  a.Visit("tangential_moment", &l.tangential_moment);
+  a.Enum("tangential_part", &l.tangential_part,
+         {{"all", TangentialPart::kAll},
+          {"force", TangentialPart::kForce},
+          {"internal", TangentialPart::kInternal}});
   a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
   a.Map("slip", [&](Archive& p) {
     p.Visit("speed", &l.slip_speed, Range::Closed(0, 10));

@@ -125,14 +125,16 @@ TEST(ControllerYaml, TheGripSolverIsAnOptionWithABoundedPyramid) {
   EXPECT_NE(b.find("task.yaml:4: controller.grip_solver"), std::string::npos) << b;
 }
 
-TEST(ControllerYaml, TheTangentialForceLoopHasAGainABoundAndAMomentSwitch) {
+TEST(ControllerYaml, TheTangentialForceLoopHasAGainABoundAndAPart) {
   EXPECT_EQ(Error(std::string(kGrasp) +
-                  "tangential_gain: 20\ntangential_max_offset: 0.01\ntangential_moment: true\n"),
+                  "tangential_gain: 20\ntangential_max_offset: 0.01\ntangential_part: internal\n"),
             "");
   const std::string e = Error(std::string(kGrasp) + "tangential_gain: -1\n");
   EXPECT_NE(e.find("task.yaml:4: controller.tangential_gain"), std::string::npos) << e;
   const std::string b = Error(std::string(kGrasp) + "tangential_max_offset: 0\n");
   EXPECT_NE(b.find("task.yaml:4: controller.tangential_max_offset"), std::string::npos) << b;
+  const std::string p = Error(std::string(kGrasp) + "tangential_part: moment\n");
+  EXPECT_NE(p.find("task.yaml:4: controller.tangential_part"), std::string::npos) << p;
 }
 
 }  // namespace

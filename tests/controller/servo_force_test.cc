@@ -83,13 +83,13 @@ TEST(ServoForce, RemovingTheMomentLeavesTheResultantAndSqueezeErrors) {
                                           Vec3(0.5, -0.3, 0.1), Vec3(0.0, 0.2, -0.3)};
   for (int i = 0; i < kNumFingers; ++i) e[i] = TangentialError(raw[i], Vec3::Zero(), s.normal[i]);
   const std::array<Vec3, kNumFingers> before = e;
-  RemoveTangentialMoment(s.centre, s.point, s.normal, s.active, &e);
+  RemoveTangentialWrench(TangentialPart::kForce, s.centre, s.point, s.normal, s.active, &e);
   EXPECT_GT(s.Moment(before).norm(), 1e-3);
   EXPECT_LT(s.Moment(e).norm(), 1e-12);
   for (int i = 0; i < kNumFingers; ++i) EXPECT_NEAR(e[i].dot(s.normal[i]), 0.0, 1e-12) << i;
   // what is removed is a pure rotation pattern: removing it again changes nothing
   std::array<Vec3, kNumFingers> again = e;
-  RemoveTangentialMoment(s.centre, s.point, s.normal, s.active, &again);
+  RemoveTangentialWrench(TangentialPart::kForce, s.centre, s.point, s.normal, s.active, &again);
   for (int i = 0; i < kNumFingers; ++i) EXPECT_LT((again[i] - e[i]).norm(), 1e-12) << i;
   // a pattern of a rotation about y (the x squeeze: T one way, the upper fingers the other)
   // goes entirely
@@ -98,18 +98,47 @@ TEST(ServoForce, RemovingTheMomentLeavesTheResultantAndSqueezeErrors) {
     const Vec3 w = Vec3(0, 3.0, 0).cross(s.point[i] - s.centre);
     spin[i] = w - s.normal[i] * s.normal[i].dot(w);
   }
-  RemoveTangentialMoment(s.centre, s.point, s.normal, s.active, &spin);
+  RemoveTangentialWrench(TangentialPart::kForce, s.centre, s.point, s.normal, s.active, &spin);
   for (int i = 0; i < kNumFingers; ++i) EXPECT_LT(spin[i].norm(), 1e-12) << i;
 }
 
-TEST(ServoForce, OneContactKeepsItsError) {
+TEST(ServoForce, OneContactsFrictionIsAllMomentAboutTheCentre) {
   Sphere s;
   s.active = {true, false, false, false};
   std::array<Vec3, kNumFingers> e{};
   e[0] = TangentialError(Vec3(1, 0, 0), Vec3::Zero(), s.normal[0]);
-  const Vec3 before = e[0];
-  RemoveTangentialMoment(s.centre, s.point, s.normal, s.active, &e);
-  EXPECT_LT((e[0] - before).norm(), 1e-12);
+  std::array<Vec3, kNumFingers> all = e;
+  RemoveTangentialWrench(TangentialPart::kAll, s.centre, s.point, s.normal, s.active, &all);
+  EXPECT_LT((all[0] - e[0]).norm(), 1e-12);
+  RemoveTangentialWrench(TangentialPart::kForce, s.centre, s.point, s.normal, s.active, &e);
+  EXPECT_LT(e[0].norm(), 1e-9);
+}
+
+TEST(ServoForce, TheInternalPartHasNoResultantAndNoMoment) {
+  const Sphere s;
+  std::array<Vec3, kNumFingers> e{};
+  const std::array<Vec3, kNumFingers> raw{Vec3(1.3, 0.1, 0.2), Vec3(-0.2, 0.0, 0.4),
+                                          Vec3(-0.5, -0.3, 0.1), Vec3(0.0, 0.2, -0.3)};
+  for (int i = 0; i < kNumFingers; ++i) e[i] = TangentialError(raw[i], Vec3::Zero(), s.normal[i]);
+  RemoveTangentialWrench(TangentialPart::kInternal, s.centre, s.point, s.normal, s.active, &e);
+  Vec3 sum = Vec3::Zero();
+  for (int i = 0; i < kNumFingers; ++i) {
+    sum += e[i];
+    EXPECT_NEAR(e[i].dot(s.normal[i]), 0.0, 1e-12) << i;
+  }
+  EXPECT_LT(sum.norm(), 1e-9);
+  EXPECT_LT(s.Moment(e).norm(), 1e-9);
+  // a uniform tangential push on the whole object (a resultant) is not internal: with F, M, R
+  // on top and T below, its removal leaves the squeeze part only, a smaller error
+  std::array<Vec3, kNumFingers> push{};
+  double before = 0, after = 0;
+  for (int i = 0; i < kNumFingers; ++i) {
+    push[i] = TangentialError(Vec3(0, 1, 0), Vec3::Zero(), s.normal[i]);
+    before += push[i].squaredNorm();
+  }
+  RemoveTangentialWrench(TangentialPart::kInternal, s.centre, s.point, s.normal, s.active, &push);
+  for (int i = 0; i < kNumFingers; ++i) after += push[i].squaredNorm();
+  EXPECT_LT(after, before);
 }
 
 TEST(ServoForce, TheLoopDeliversThePlannedFrictionThroughTheServoStiffness) {
