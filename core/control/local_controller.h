@@ -139,6 +139,12 @@ struct LocalControllerConfig {
   // tangential_max_offset. The weight the plan puts on friction is then commanded friction, not
   // the position channel's lead through the stiffness. Needs the hand's servo gain (servo.kp);
   // 0: off (the tangential part is whatever the position channel presses).
+  // Not the default: screened on the Fig. 8 object rows with the grip solver and its load
+  // take-up (scenarios/sweeps/grip_solver_heavy.yaml's set), the best part (internal, gain 20)
+  // holds 50, 150 and 250 g and the capsule along x within the matrix's bounds but drops 200 g
+  // and leaves the box and rounded box turned (RMS 0.12 / 0.06 rad: the set's own failure at
+  // the rotation's peak, the thumb asked its cap for a 50 g box); closing everything (all)
+  // holds 200 g at gain 1 but drops 250 g; at gain 20 it tracks the 50 g sphere at 0.16 rad.
   double tangential_gain = 0.0;         // k_t [1/s]
   double tangential_max_offset = 0.01;  // [m]
   // what the loop closes of the tangential errors (servo_force.h): by default the resultant

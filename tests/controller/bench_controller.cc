@@ -24,11 +24,16 @@ SensorFrame GraspFrame() {
   return s;
 }
 
-// range(0): 1 = the grip solver (LP, core/control/grip_solver.h), range(1) its pyramid sides
+// range(0): 1 = the grip solver (LP, core/control/grip_solver.h), range(1) its pyramid sides,
+// range(2): 1 = the tangential force loop (core/control/servo_force.h, the hand's kp 2)
 void BM_LocalControllerTick(benchmark::State& state) {
   LocalControllerConfig config;
   config.grip_solver = state.range(0) != 0;
   config.grip_edges = static_cast<int>(state.range(1));
+  if (state.range(2) != 0) {
+    config.tangential_gain = 20.0;
+    config.servo.kp = 2.0;
+  }
   LocalManipulationController local(testing::Hand(), config);
   SensorFrame s = GraspFrame();
   local.Reset(s);
@@ -49,7 +54,11 @@ void BM_LocalControllerTick(benchmark::State& state) {
     benchmark::DoNotOptimize(local.Step(s, target, a));
   }
 }
-BENCHMARK(BM_LocalControllerTick)->Args({0, 4})->Args({1, 4})->Args({1, 8});
+BENCHMARK(BM_LocalControllerTick)
+    ->Args({0, 4, 0})
+    ->Args({1, 4, 0})
+    ->Args({1, 8, 0})
+    ->Args({1, 4, 1});
 
 // the grip solver alone: a 3-finger grasp of a 150 g sphere plus an explorer
 void BM_GripSolver(benchmark::State& state) {
