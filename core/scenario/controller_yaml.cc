@@ -305,6 +305,10 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("off_axis_gain", &g.off_axis_gain, Range::Closed(0, 1));
     p.Visit("link_fault_time", &g.link_fault_time, Range::Closed(0, 10));
     p.Visit("grip_stall_time", &g.grip_stall_time, Range::Closed(0, 10));
+    p.Visit("pair_order", &g.pair_order);
+    p.Visit("circle_angle", &g.circle_angle, Range::Closed(0, M_PI / 2));
+    p.Visit("down", &g.down);
+    if (!(g.down.norm() > 0)) p.FailAt("down", "must not be zero");
     if (g.min_step > g.max_step) p.FailAt("min_step", "must not exceed max_step");
   });
   a.Map(

@@ -34,6 +34,47 @@ double Reach(const HandModel& model, const FingerIk& ik, Finger f, const Vec3& t
   return reach;
 }
 
+// the exploration order in opposite pairs (GaitLimits::pair_order): the fingers paired by
+// their contacts' directions from the centre (the pairing whose partners are the most nearly
+// antipodal), each pair explored in consecutive periods, starting with R; of the other pair
+// the finger further along `down` (under the object) first; of the two orders that leaves (R
+// and its partner in turn, or around the other pair), the one that keeps more of the travel
+// order's successions (which finger follows which), R's partner next on a tie
+std::array<int, kNumFingers> PairOrder(const std::array<Vec3, kNumFingers>& tips,
+                                       const Vec3& centre,
+                                       const std::array<int, kNumFingers>& travel,
+                                       const GaitLimits& l) {
+  std::array<Vec3, kNumFingers> u;
+  for (int i = 0; i < kNumFingers; ++i) u[i] = (tips[i] - centre).normalized();
+  // the three ways to pair four fingers, {a, b} and {c, d}
+  constexpr int kPairings[3][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}};
+  const int* best = kPairings[0];
+  auto cost = [&](const int* p) { return u[p[0]].dot(u[p[1]]) + u[p[2]].dot(u[p[3]]); };
+  for (const int* p : {kPairings[1], kPairings[2]})
+    if (cost(p) < cost(best)) best = p;
+  std::array<int, kNumFingers> partner{};
+  for (int k = 0; k < kNumFingers; k += 2) {
+    partner[best[k]] = best[k + 1];
+    partner[best[k + 1]] = best[k];
+  }
+  const int ring = Index(Finger::kRing);
+  const int mate = partner[ring];
+  int first = -1;  // of the other pair, the finger under the object
+  for (int i = 0; i < kNumFingers; ++i)
+    if (i != ring && i != mate && (first < 0 || u[i].dot(l.down) > u[first].dot(l.down))) first = i;
+  const int second = partner[first];
+  const std::array<int, kNumFingers> together = {ring, mate, first, second};
+  const std::array<int, kNumFingers> around = {ring, first, second, mate};
+  auto kept = [&](const std::array<int, kNumFingers>& o) {
+    int n = 0;
+    for (int k = 0; k < kNumFingers; ++k)
+      for (int j = 0; j < kNumFingers; ++j)
+        if (o[k] == travel[j] && o[(k + 1) % kNumFingers] == travel[(j + 1) % kNumFingers]) ++n;
+    return n;
+  };
+  return kept(around) > kept(together) ? around : together;
+}
+
 }  // namespace
 
 Vec3 RotateAbout(const Vec3& p, const Vec3& centre, const Vec3& axis, double angle) {
@@ -88,7 +129,7 @@ GaitPlan PlanGait(const HandModel& model, const std::array<Vec3, kNumFingers>& t
                          : centred;
   }
 
-  // order: decreasing azimuth about the axis (against the travel), starting with R
+  // the travel order: decreasing azimuth about the axis (against the travel), starting with R
   const Vec3 e1 = plan.axis.unitOrthogonal();
   const Vec3 e2 = plan.axis.cross(e1);
   std::array<double, kNumFingers> azimuth{};
@@ -102,6 +143,16 @@ GaitPlan PlanGait(const HandModel& model, const std::array<Vec3, kNumFingers>& t
   std::iota(plan.order.begin(), plan.order.end(), 0);
   std::sort(plan.order.begin(), plan.order.end(),
             [&](int a, int b) { return azimuth[a] < azimuth[b]; });
+  // a rotate task explores the opposite pairs back to back where some contact does not go
+  // round the full circle with the others (one within `circle_angle` of the plane normal to
+  // the axis does; about the cross's x axis all four do). A fixed-step regrasp task keeps the
+  // travel order: the paper's R, M, F, T about +x, Fig. 10
+  bool circle = true;
+  for (int i = 0; i < kNumFingers; ++i)
+    circle = circle && std::abs((tips[i] - centre).normalized().dot(plan.axis)) <=
+                           std::sin(limits.circle_angle);
+  if (command.step <= 0 && limits.pair_order && !circle)
+    plan.order = PairOrder(tips, centre, plan.order, limits);
 
   const double rate = command.rate > 0 ? command.rate : 0.3;
   plan.step_duration = std::max(limits.min_step_duration, plan.step / rate);

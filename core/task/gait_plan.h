@@ -72,6 +72,17 @@ struct GaitLimits {
   // the 9 cm cylinder's thumb at 2.3 N of 3.4) holds as firmly as it will, and waiting for the
   // action timeout (3 s) adds nothing [s]; 0: the grip waits for the planned force
   double grip_stall_time = 0.0;
+  // a rotate task explores the fingers in opposite pairs back to back (PlanGait) where the
+  // contacts do not all go round one circle about the axis (each within `circle_angle` of the
+  // plane normal to it), instead of in the travel order, which puts opposite fingers two
+  // periods apart. Where they all do (the cross about x), the travel order stays: there the
+  // pair order drops the 150 g sphere, the ellipsoid and the 9 cm cylinder (seeds 1, 2)
+  bool pair_order = true;
+  double circle_angle = 30 * M_PI / 180;  // [rad]
+  // the direction the object's weight pulls in the palm frame (how the hand is mounted; the
+  // gait grasp of gait_controller.yaml holds against it): of a pair, the finger under the
+  // object explores first
+  Vec3 down = -Vec3::UnitZ();
 };
 
 struct GaitPlan {

@@ -86,6 +86,12 @@ controller:
   # grip_stall_time: a re-grip whose force has stopped rising for 0.2 s (at >= min_force) has
   # settled as far as it will: large_scale_cylinder_x's thumb pressed 2.3 of its planned 3.4 N
   # (the composite law's force offset at its bound) and A12 waited for the 3 s action timeout
+  # rotate tasks explore the opposite fingers (T-M, F-R) in consecutive periods, T before M,
+  # about axes where the four contacts do not all go round one circle (gait.pair_order, on;
+  # gait.circle_angle 30 deg, gait.down the weight's palm direction, -z): +z's travel order
+  # R F M T tilted the sphere 0.14-0.17 rad off its axis (M's re-grip and T's let-go rolling
+  # it the same way within 0.2 s), R F T M 0.08-0.10. About x the travel order stays (R M F T):
+  # there every pair order drops the 150 g sphere
   gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0, grip_stall_time: 0.2}
   ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
   convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}

@@ -105,6 +105,11 @@ TEST(ControllerYaml, GaitLimitsAreCheckedWhereTheyAreWritten) {
   EXPECT_EQ(Error(std::string(kGrasp) + "gait: {off_axis_gain: 0.08}\n"), "");
   const std::string g = Error(std::string(kGrasp) + "gait: {off_axis_gain: 2}\n");
   EXPECT_NE(g.find("controller.gait.off_axis_gain"), std::string::npos) << g;
+  EXPECT_EQ(Error(std::string(kGrasp) + "gait: {pair_order: false, down: [0, 0, 1]}\n"), "");
+  const std::string d = Error(std::string(kGrasp) + "gait: {down: [0, 0, 0]}\n");
+  EXPECT_NE(d.find("controller.gait.down: must not be zero"), std::string::npos) << d;
+  const std::string c = Error(std::string(kGrasp) + "gait: {circle_angle: 2}\n");
+  EXPECT_NE(c.find("controller.gait.circle_angle"), std::string::npos) << c;
 }
 
 TEST(ControllerYaml, TheEstimatorsAssumedVisionNoiseIsOneSigmaOrOnePerPalmAxis) {

@@ -405,8 +405,9 @@ class GaitPlanTest : public ::testing::Test {
       for (int j = 0; j < kJointsPerFinger; ++j) posture_[i * kJointsPerFinger + j] = q[i][j];
     for (const Vec3& p : tips_) centre_ += p / kNumFingers;
   }
-  GaitPlan Plan(const Vec3& axis, double angle = 2 * M_PI, double rate = 0.3) const {
-    return PlanGait(testing::Hand(), tips_, centre_, posture_, {axis, angle, rate});
+  GaitPlan Plan(const Vec3& axis, double angle = 2 * M_PI, double rate = 0.3,
+                const GaitLimits& limits = {}) const {
+    return PlanGait(testing::Hand(), tips_, centre_, posture_, {axis, angle, rate}, limits);
   }
   std::array<Vec3, kNumFingers> tips_;
   JointVector posture_ = JointVector::Zero();
@@ -420,7 +421,9 @@ std::string Order(const GaitPlan& p) {
 }
 
 TEST_F(GaitPlanTest, AboutPlusXIsThePapersGait) {
-  const GaitPlan p = Plan(Vec3::UnitX());
+  GaitLimits travel;
+  travel.pair_order = false;
+  const GaitPlan p = Plan(Vec3::UnitX(), 2 * M_PI, 0.3, travel);
   ASSERT_TRUE(p.valid);
   EXPECT_EQ(Order(p), "RMFT");  // S2, S3, S4, S5 in turn: Fig. 10
   EXPECT_LE(p.step, GaitLimits{}.max_step + 1e-12);
@@ -430,11 +433,14 @@ TEST_F(GaitPlanTest, AboutPlusXIsThePapersGait) {
 }
 
 TEST_F(GaitPlanTest, TheOppositeSenseReversesOrderAndOffsets) {
-  const GaitPlan plus = Plan(Vec3::UnitX()), minus = Plan(-Vec3::UnitX());
+  GaitLimits travel;
+  travel.pair_order = false;
+  const GaitPlan plus = Plan(Vec3::UnitX(), 2 * M_PI, 0.3, travel),
+                 minus = Plan(-Vec3::UnitX(), 2 * M_PI, 0.3, travel);
   ASSERT_TRUE(minus.valid);
   EXPECT_EQ(Order(minus), "RTFM");
   // a negative angle about +x is the same command as a positive one about -x
-  const GaitPlan neg = Plan(Vec3::UnitX(), -2 * M_PI);
+  const GaitPlan neg = Plan(Vec3::UnitX(), -2 * M_PI, 0.3, travel);
   EXPECT_TRUE(neg.axis.isApprox(-Vec3::UnitX()));
   EXPECT_EQ(Order(neg), "RTFM");
   for (int i = 0; i < kNumFingers; ++i) {
@@ -442,6 +448,41 @@ TEST_F(GaitPlanTest, TheOppositeSenseReversesOrderAndOffsets) {
     // about -x a finger reaches as far as about +x the other way
     EXPECT_NEAR(minus.hi[i], -plus.lo[i], 1e-9) << kFingerLetter[i];
   }
+}
+
+// a rotate task explores the opposite pairs (T-M, F-R on the cross) in consecutive periods,
+// R first, T (under the object) before M; of the two such orders, the one nearer the travel
+// order. Not about x, where all four contacts go round one circle, and not in a regrasp task:
+// those keep the travel order (Fig. 10: R, M, F, T)
+TEST_F(GaitPlanTest, RotateTasksExploreOppositePairsBackToBack) {
+  const std::vector<std::pair<Vec3, std::string>> expected = {{Vec3::UnitX(), "RMFT"},
+                                                              {-Vec3::UnitX(), "RTFM"},
+                                                              {Vec3::UnitY(), "RFTM"},
+                                                              {-Vec3::UnitY(), "RTMF"},
+                                                              {Vec3::UnitZ(), "RFTM"},
+                                                              {-Vec3::UnitZ(), "RTMF"},
+                                                              {Vec3(1, 1, 0).normalized(), "RFTM"}};
+  for (const auto& [axis, order] : expected) {
+    const GaitPlan p = Plan(axis);
+    ASSERT_TRUE(p.valid) << axis.transpose();
+    EXPECT_EQ(Order(p), order) << axis.transpose();
+    if (std::abs(axis.x()) == 1) continue;
+    const std::string o = Order(p) + Order(p);  // cyclic
+    EXPECT_NE(o.find("TM"), std::string::npos) << axis.transpose();
+    EXPECT_TRUE(o.find("RF") != std::string::npos || o.find("FR") != std::string::npos)
+        << axis.transpose();
+  }
+  // the finger under the object is the one further along `down`: upside down, M explores first
+  GaitLimits flipped;
+  flipped.down = Vec3::UnitZ();
+  EXPECT_EQ(Order(Plan(Vec3::UnitZ(), 2 * M_PI, 0.3, flipped)), "RFMT");
+  GaitLimits travel;
+  travel.pair_order = false;
+  EXPECT_EQ(Order(Plan(Vec3::UnitZ(), 2 * M_PI, 0.3, travel)), "RFMT");  // the travel order
+  EXPECT_EQ(Order(Plan(Vec3(1, 1, 0).normalized(), 2 * M_PI, 0.3, travel)), "RMFT");
+  EXPECT_EQ(Order(PlanGait(testing::Hand(), tips_, centre_, posture_,
+                           CommandOfSteps(Vec3(0.1745, 0, 0), 10, 1.0))),
+            "RMFT");
 }
 
 TEST_F(GaitPlanTest, EveryFingerSweepsInsideItsReachAboutAnyAxis) {
@@ -492,7 +533,8 @@ TEST_F(GaitPlanTest, OutOfReachIsNoPlan) {
 }
 
 TEST_F(GaitPlanTest, PrintsThePlans) {
-  for (const Vec3& axis : {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) {
+  for (const Vec3& axis : {Vec3(Vec3::UnitX()), Vec3(Vec3::UnitY()), Vec3(Vec3::UnitZ()),
+                           Vec3(Vec3(1, 1, 0).normalized())}) {
     for (double sign : {1.0, -1.0}) {
       const GaitPlan p = Plan(sign * axis);
       std::printf("axis %+.0f %+.0f %+.0f step %.3f order %s", p.axis.x(), p.axis.y(), p.axis.z(),
