@@ -27,16 +27,21 @@ void CompositeController::StartForce(FingerLawState* s, const Vec3& tip, const V
   s->integral = std::clamp(depth, 0.0, config_.max_force_offset);
   s->f_des = f_des;
   s->v_ref = s->a_ref = Vec3::Zero();
+  s->offset_dir = s->carry = Vec3::Zero();
+  s->depth = 0.0;
 }
 
 void CompositeController::StartPosition(FingerLawState* s, const Vec3& tip) const {
   s->x_ref = s->x_cmd.isZero() ? tip : s->x_cmd;
   s->integral = 0.0;
   s->v_ref = s->a_ref = Vec3::Zero();
+  s->offset_dir = s->carry = Vec3::Zero();
+  s->depth = 0.0;
 }
 
 Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f,
-                                       double dt, double compliance, const Vec3& push) const {
+                                       double dt, double compliance, const Vec3& push,
+                                       double direction_time) const {
   if (u.isZero()) return Vec3::Zero();
   const double e = f_des - f;
   const double bound = config_.max_force_offset;
@@ -50,7 +55,18 @@ Vec3 CompositeController::ForceChannel(FingerLawState* s, const Vec3& u, double 
   if (config_.max_retract_speed > 0)
     integration = std::max(integration, -config_.max_retract_speed * dt);
   s->integral = std::clamp(s->integral + integration + compliance * step, -bound, bound);
-  return (push.isZero() ? u : push) * std::clamp(config_.force_p * e + s->integral, -bound, bound);
+  const Vec3 dir = push.isZero() ? u : push;
+  const double depth = std::clamp(config_.force_p * e + s->integral, -bound, bound);
+  if (direction_time > 0) {
+    // the depth already pressed along last tick's direction stays there (carry), and moves
+    // over to the new one with direction_time
+    if (!s->offset_dir.isZero()) s->carry += (s->offset_dir - dir) * s->depth;
+    s->carry *= std::max(0.0, 1.0 - dt / direction_time);
+    s->offset_dir = dir;
+    s->depth = depth;
+    return dir * depth + s->carry;
+  }
+  return dir * depth;
 }
 
 void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
@@ -59,14 +75,16 @@ void CompositeController::BoundLead(FingerLawState* s, const Vec3& tip) const {
 
 Vec3 CompositeController::Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff,
                                     const Vec3& dp_fb, const Vec3& u, double f_des, double f,
-                                    double dt, double compliance, const Vec3& push) const {
+                                    double dt, double compliance, const Vec3& push,
+                                    double direction_time) const {
   // the position error's correction acts in the contact tangent plane only: along u the force
   // channel is in charge, and an integrated normal correction would wind up against its PI
   Vec3 fb = dp_fb;
   if (config_.tangential_feedback && !u.isZero()) fb -= u * u.dot(fb);
   s->x_ref += dp_ff + fb;
   BoundLead(s, tip);
-  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt, compliance, push);
+  s->x_cmd = s->x_ref + ForceChannel(s, u, f_des, f, dt, compliance, push,
+                                     direction_time >= 0 ? direction_time : config_.direction_time);
   return s->x_cmd;
 }
 

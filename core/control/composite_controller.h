@@ -40,6 +40,14 @@ struct CompositeConfig {
   double slide_accel = 0.0;
   // composite law: the position feedback moves x_ref in the contact tangent plane only
   bool tangential_feedback = true;
+  // composite law, direction carry [s]; 0: off (the command's depth offset follows the planned
+  // direction u at once). A grip finger presses ~1 cm deep along u; when the plan's direction
+  // turns (the set of grip fingers changes at a let-go or re-grip: 10-17 deg in the gait), the
+  // command then steps ~2 mm sideways and the sticking contact rolls the object with it. With
+  // a carry time the depth offset already pressed stays where it was (the command is
+  // continuous) and moves over to the new direction with this time constant, while new depth
+  // goes along the new u at once.
+  double direction_time = 0.0;
 };
 
 struct FingerLawState {
@@ -49,6 +57,11 @@ struct FingerLawState {
   Vec3 x_cmd = Vec3::Zero();  // last command
   Vec3 v_ref = Vec3::Zero();  // hybrid law: x_ref's tangential velocity [m/s]
   Vec3 a_ref = Vec3::Zero();  // ... and acceleration [m/s^2]
+  // composite law with a direction carry: the depth offset's direction and depth last tick,
+  // and the part of it still carried in an earlier direction (x_cmd - x_ref - offset) [m]
+  Vec3 offset_dir = Vec3::Zero();
+  double depth = 0.0;
+  Vec3 carry = Vec3::Zero();
 };
 
 class CompositeController {
@@ -77,7 +90,7 @@ class CompositeController {
   // through an anisotropic finger stiffness K the depth along K⁻¹u gives a force along u
   Vec3 Composite(FingerLawState* s, const Vec3& tip, const Vec3& dp_ff, const Vec3& dp_fb,
                  const Vec3& u, double f_des, double f, double dt, double compliance = 0.0,
-                 const Vec3& push = Vec3::Zero()) const;
+                 const Vec3& push = Vec3::Zero(), double direction_time = -1.0) const;
   // @pre n is unit
   Vec3 Hybrid(FingerLawState* s, const Vec3& tip, const Vec3& goal, const Vec3& n, double f_des,
               double f, double dt) const;
@@ -87,7 +100,8 @@ class CompositeController {
 
  private:
   Vec3 ForceChannel(FingerLawState* s, const Vec3& u, double f_des, double f, double dt,
-                    double compliance = 0.0, const Vec3& push = Vec3::Zero()) const;
+                    double compliance = 0.0, const Vec3& push = Vec3::Zero(),
+                    double direction_time = 0.0) const;
   void BoundLead(FingerLawState* s, const Vec3& tip) const;
   CompositeConfig config_;
 };

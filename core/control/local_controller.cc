@@ -381,7 +381,7 @@ LocalOutput LocalManipulationController::Step(
             push = channel + config_.stiffness_push * (cu / along - channel);
         }
         composite_.Composite(&s, tip_[i], dp_ff, dp_fb, channel, f_des, f_meas, dt, compliance,
-                             push);
+                             push, object.direction_time);
         if (tangential[i]) {
           tangent_offset_[i] = TangentialForceStep(tangent_offset_[i], tangent_error[i], normal_[i],
                                                    J, config_.servo.kp, config_.tangential_gain, dt,

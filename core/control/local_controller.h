@@ -169,6 +169,9 @@ struct ObjectTarget {
   // corrected with `off_axis_gain` (PositionPlanner::Feedback)
   Vec3 axis = Vec3::Zero();
   double off_axis_gain = 0.0;
+  // the grip fingers' direction carry (CompositeConfig::direction_time) this tick; < 0: the
+  // composite config's
+  double direction_time = -1.0;
 };
 
 struct FingerOutput {

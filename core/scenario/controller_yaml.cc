@@ -274,6 +274,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("servo_feedforward", &l.servo_feedforward);
     p.Visit("tangential_feedback", &k.tangential_feedback);
     p.Visit("max_retract_speed", &k.max_retract_speed, Range::Closed(0, 5));
+    p.Visit("direction_time", &k.direction_time, Range::Closed(0, 1e9));
   });
   a.Map("ik", [&](Archive& p) {
     p.Visit("damping", &l.ik.damping, Range::Closed(0, 1));
@@ -303,6 +304,8 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("guard_dwell", &g.guard_dwell, Range::Closed(0, 10));
     p.Visit("release_band", &g.release_band, Range::Closed(0, 10));
     p.Visit("off_axis_gain", &g.off_axis_gain, Range::Closed(0, 1));
+    p.Visit("transition_off_axis_gain", &g.transition_off_axis_gain, Range::Closed(0, 1));
+    p.Visit("transition_direction_time", &g.transition_direction_time, Range::Closed(0, 10));
     p.Visit("link_fault_time", &g.link_fault_time, Range::Closed(0, 10));
     p.Visit("grip_stall_time", &g.grip_stall_time, Range::Closed(0, 10));
     p.Visit("pair_order", &g.pair_order);

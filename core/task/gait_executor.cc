@@ -84,7 +84,9 @@ void GaitExecutor::Start(TaskContext* ctx, const RegraspTask& s, const GaitPlan&
   if (s.rotate) {
     ctx->convergence.dwell = ctx->config->gait.guard_dwell;
     ctx->convergence.release_band = ctx->config->gait.release_band;
-    if (gait_.valid && ctx->config->gait.off_axis_gain > 0) ctx->feedback_axis = gait_.axis;
+    const GaitLimits& g = ctx->config->gait;
+    if (gait_.valid && (g.off_axis_gain > 0 || g.transition_off_axis_gain > 0))
+      ctx->feedback_axis = gait_.axis;
   }
   link_since_.fill(-1.0);
   link_fault_.fill(false);
@@ -103,6 +105,17 @@ void GaitExecutor::StartAction(TaskContext* ctx, const SensorFrame& frame) {
                           {gait_.axis * gait_.step, Vec3::Zero(), step_duration_});
   runner_.Start(ctx, action_, frame);
   const ManipulationConfig& c = *ctx->config;
+  {
+    const double rotate =
+        c.gait.off_axis_gain > 0 ? c.gait.off_axis_gain : c.local.position.rotation_gain;
+    const bool transition = a.kind != ActionKind::kRotate;  // a let-go or a re-grip
+    ctx->off_axis_gain = transition && c.gait.transition_off_axis_gain > 0
+                             ? c.gait.transition_off_axis_gain
+                             : rotate;
+    ctx->direction_time = transition && c.gait.transition_direction_time > 0
+                              ? c.gait.transition_direction_time
+                              : -1.0;
+  }
   grip_stall_ =
       GripStall(c.gait.grip_stall_time, c.local.force.min_force,
                 ctx->convergence.force_tolerance_abs, ctx->convergence.explore_force_filter);

@@ -61,6 +61,12 @@ struct GaitLimits {
   // rolls the object a few degrees) is corrected with this share per cycle instead of the
   // position planner's rotation_gain, which stays on the error about the axis; 0: rotation_gain
   double off_axis_gain = 0.0;
+  // ... and during the let-go and re-grip actions (explore, grip) with this share; 0: as the
+  // rotate actions
+  double transition_off_axis_gain = 0.0;
+  // ... and the grip fingers' direction carry (CompositeConfig::direction_time) then [s]; 0:
+  // the composite config's
+  double transition_direction_time = 0.0;
   // a finger link (not its pad) touching the object this long, by the link skin
   // (SensorFrame::link_tactile), is a fault the regrasp planner reacts to
   // (RegraspPlanner::React) [s]. Brief touches are not: at 0.02-0.1 s the added periods

@@ -80,7 +80,8 @@ ControlCommand ManipulationController::Command(const SensorFrame& frame) {
     target.target = target.previous = ctx_.reference;
   }
   target.axis = ctx_.feedback_axis;
-  target.off_axis_gain = config_.gait.off_axis_gain;
+  target.off_axis_gain = ctx_.off_axis_gain;
+  target.direction_time = ctx_.direction_time;
   ctx_.last = local_.Step(frame, target, assignment);
 
   ControlCommand cmd;

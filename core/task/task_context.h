@@ -59,6 +59,8 @@ struct TaskContext {
   // the running rotate task's axis (palm frame; zero: none): its orientation error off that
   // axis is corrected with config->gait.off_axis_gain (ObjectTarget)
   Vec3 feedback_axis = Vec3::Zero();
+  double off_axis_gain = 0.0;    // ... with this share per cycle
+  double direction_time = -1.0;  // the grip fingers' direction carry (ObjectTarget)
   // vision fused with the grip contacts
   Pose pose = Pose::Identity();
   bool has_pose = false;

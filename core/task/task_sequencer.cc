@@ -74,6 +74,7 @@ void TaskSequencer::StartTask(TaskContext* ctx, const SensorFrame& frame) {
   task_t_ = frame.t;
   ctx->convergence = ctx->config->convergence;
   ctx->feedback_axis.setZero();
+  ctx->direction_time = -1.0;
   settle_since_ = -1.0;
   ctx->object.reset();
   // every task starts from a four-finger grip holding the set pose; a manipulate task's

@@ -232,5 +232,77 @@ TEST(CompositeController, SlideAccelerationBoundsTheReference) {
   EXPECT_NEAR(t.v_ref.y(), c.slide_speed, 1e-12);
 }
 
+// a grip finger pressed 1 cm deep along u when the force plan's direction turns by 15 deg
+// (a finger leaving or joining the grip moves the contacts' centroid): the command after the
+// turn, `ticks` later, with the direction carry `direction_time` (0: off)
+struct Turned {
+  Vec3 before, at, later;
+};
+Turned TurnDirection(double direction_time, int ticks, double override_time = -1.0) {
+  CompositeConfig c;
+  c.force_p = 0.0;
+  c.force_i = 0.0;  // the depth stays the one pressed: only the direction changes
+  c.direction_time = direction_time;
+  const CompositeController law(c);
+  FingerLawState s;
+  const Vec3 tip(0.1, 0, 0.05), u0 = Vec3::UnitX();
+  const Vec3 u1(std::cos(0.26), std::sin(0.26), 0.0);
+  s.x_cmd = tip;
+  law.StartForce(&s, tip, u0);
+  s.integral = 0.01;
+  const double dt = 0.002;
+  auto step = [&](const Vec3& u) {
+    return law.Composite(&s, tip, Vec3::Zero(), Vec3::Zero(), u, 1.0, 1.0, dt, 0.0, Vec3::Zero(),
+                         override_time);
+  };
+  Turned r;
+  r.before = step(u0);
+  r.at = step(u1);
+  r.later = r.at;
+  for (int k = 1; k < ticks; ++k) r.later = step(u1);
+  return r;
+}
+
+TEST(CompositeController, DirectionCarryKeepsTheCommandContinuousWhenTheDirectionTurns) {
+  const Vec3 tip(0.1, 0, 0.05), u1(std::cos(0.26), std::sin(0.26), 0.0);
+  // off: the command steps sideways with the direction, 1 cm x 0.26 rad ~ 2.6 mm
+  const Turned off = TurnDirection(0.0, 1);
+  EXPECT_GT((off.at - off.before).norm(), 0.0025);
+  EXPECT_TRUE((off.at - tip).isApprox(0.01 * u1, 1e-9));
+  // carried: the command stays within a tick's share of the step, and has moved over to the
+  // new direction after a few time constants (0.1 s, 0.5 s later)
+  const Turned on = TurnDirection(0.1, 250);
+  EXPECT_LT((on.at - on.before).norm(), 0.0026 * 0.002 / 0.1 + 1e-9);
+  EXPECT_LT((on.later - (tip + 0.01 * u1)).norm(), 0.0026 * std::exp(-4.5));
+  // a caller's time overrides the config's (0 there: off), a smaller one moves over sooner
+  const Turned over = TurnDirection(0.0, 25, 0.1);
+  EXPECT_LT((over.at - over.before).norm(), 0.0001);
+  const Turned slow = TurnDirection(0.0, 25, 0.5);
+  EXPECT_GT((slow.later - (tip + 0.01 * u1)).norm(), (over.later - (tip + 0.01 * u1)).norm());
+}
+
+// new depth after the turn goes along the new direction at once, the carry holds only what was
+// pressed before it
+TEST(CompositeController, DirectionCarryPressesNewDepthAlongTheNewDirection) {
+  CompositeConfig c;
+  c.force_p = 0.0;
+  c.force_i = 0.0;
+  c.direction_time = 1e9;  // never moves over
+  const CompositeController law(c);
+  FingerLawState s;
+  const Vec3 tip(0.1, 0, 0.05), u0 = Vec3::UnitX(), u1 = Vec3::UnitY();
+  s.x_cmd = tip;
+  law.StartForce(&s, tip, u0);
+  s.integral = 0.01;
+  law.Composite(&s, tip, Vec3::Zero(), Vec3::Zero(), u0, 1.0, 1.0, 0.002);
+  law.Composite(&s, tip, Vec3::Zero(), Vec3::Zero(), u1, 1.0, 1.0, 0.002);
+  s.integral = 0.015;  // 5 mm more depth
+  const Vec3 x = law.Composite(&s, tip, Vec3::Zero(), Vec3::Zero(), u1, 1.0, 1.0, 0.002);
+  EXPECT_TRUE((x - tip).isApprox(0.01 * u0 + 0.005 * u1, 1e-9));
+  // a law switch starts without a carry
+  law.StartForce(&s, tip, u1);
+  EXPECT_TRUE(s.carry.isZero());
+}
+
 }  // namespace
 }  // namespace inhand
