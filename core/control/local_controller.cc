@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 
 #include "core/control/moment_balance.h"
 
@@ -28,6 +29,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   last_t_ = frame.t;
   estimator_.Reset();
   resultant_integral_ = load_ = velocity_ = Vec3::Zero();
+  load_ratio_ = 0.0;
   gripping_.fill(false);
   tip_point_valid_.fill(false);
   slip_speed_.fill(0.0);
@@ -189,6 +191,9 @@ ForcePlan LocalManipulationController::PlanForces(
 ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContact>& contacts,
                                                  const Vec3& resultant) const {
   ForcePlan plan;
+  // the floor follows the load (LocalControllerConfig::load_floor)
+  const double floor =
+      config_.load_floor > 0 ? std::pow(std::max(1.0, load_ratio_), config_.load_floor) : 1.0;
   std::vector<GripContact> grip(contacts.size());
   int adjustable = 0;
   double slip = 0.0;
@@ -197,7 +202,7 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
     grip[k].point = c.point;
     grip[k].normal = c.direction;
     grip[k].fixed_force = c.fixed_force;
-    grip[k].min_force = config_.force.min_force * c.slip;
+    grip[k].min_force = config_.force.min_force * c.slip * floor;
     if (c.fixed_force < 0) {
       ++adjustable;
       slip += c.slip;
@@ -253,6 +258,21 @@ void LocalManipulationController::TangentialErrors(
                          *active, error);
 }
 
+void LocalManipulationController::UpdateLoadRatio(
+    const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment) {
+  // C = μ n g: the friction the light grip (n planned contacts at grip_force) can carry in the
+  // assumed cone; ρ = |L| / C (LocalControllerConfig::load_floor)
+  load_ratio_ = 0.0;
+  if (config_.load_floor <= 0) return;
+  int n = 0;
+  for (int i = 0; i < kNumFingers; ++i)
+    n += assignment[i].law == PrimitiveKind::kComposite && assignment[i].force < 0 &&
+         frame.t - contact_time_[i] <= config_.max_lost_time;
+  const double capacity =
+      config_.force.mu_min / config_.force.friction_margin * n * config_.force.grip_force;
+  if (n >= 2 && capacity > 0) load_ratio_ = load_.norm() / capacity;
+}
+
 double LocalManipulationController::ServoStiffness(Finger f, const JointVector& q,
                                                    const Vec3& u) const {
   if (config_.servo.kp <= 0 || u.isZero()) return 0.0;
@@ -285,6 +305,7 @@ LocalOutput LocalManipulationController::Step(
     // bound on the resultant follows it with a margin, from max_resultant up to max_force
     const double w = config_.load_time > 0 ? std::min(1.0, dt / config_.load_time) : 1.0;
     load_ += w * (resultant_integral_ - load_);
+    UpdateLoadRatio(frame, assignment);
     const double bound =
         std::min(config_.force.max_force,
                  std::max(config_.max_resultant, config_.resultant_margin * load_.norm()));
@@ -299,6 +320,7 @@ LocalOutput LocalManipulationController::Step(
   } else {
     resultant_integral_.setZero();
     load_.setZero();
+    load_ratio_ = 0.0;
   }
 
   LocalOutput out;

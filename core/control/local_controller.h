@@ -150,6 +150,24 @@ struct LocalControllerConfig {
   // what the loop closes of the tangential errors (servo_force.h): by default the resultant
   // and the squeeze, the moment about the object centre estimate left to the stiffness
   TangentialPart tangential_part = TangentialPart::kForce;
+  // The solver's floor follows the sensed load. The solver plans each contact's friction
+  // inside the assumed cone, but a finger is closed on its sensed (normal) force only: the
+  // friction a contact really carries is set by the fingers' stiffness and the position
+  // channel's leads, not by the plan, and a contact the plan leaves at its floor while the load
+  // grows is the first to reach the object's true cone (measured at 200 g in the Fig. 8 grasp:
+  // F, M and R at 0.6 N each carried 0.58-0.60 N of friction, µ 1.0, slid, and the sphere
+  // began to rock about y on the way back). The inferred load L (the resultant integral,
+  // low-passed) is compared with the friction the light grip carries in the assumed cone,
+  // C = μ n g (μ = force.mu_min / force.friction_margin, n the planned grip contacts,
+  // g = force.grip_force): ρ = |L| / C, and each contact's floor becomes
+  //     min_force s_i max(1, ρ)^e,        e = load_floor.
+  // ρ <= 1 (the light grip's friction can hold the load: every light object) changes nothing.
+  // e is a measured compromise, not a derived one: in this grasp each newton an upper finger
+  // presses adds 0.8-0.97 N downward that only the thumb's capped normal force lifts, so a
+  // floor proportional to the load (e = 1) drops 250 g (F, M, R at 1.5 N against the thumb's
+  // 4.35 N), e = 0 leaves 200 g sliding, e = 0.5 holds 150, 200 and 250 g (gate findings).
+  // 0: off (the floor is min_force s_i).
+  double load_floor = 0.0;  // [-]
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)
@@ -218,6 +236,8 @@ class LocalManipulationController {
   // s_i of the grip law (1: no slip seen) and the contact's speed over the fingertip [m/s]
   double slip(Finger f) const { return slip_[Index(f)]; }
   double slip_speed(Finger f) const { return slip_speed_[Index(f)]; }
+  // ρ = |L| / (μ n g) of the load floor (LocalControllerConfig::load_floor; 0 when off)
+  double load_ratio() const { return load_ratio_; }
   const LocalControllerConfig& config() const { return config_; }
   const HandModel& model() const { return model_; }
 
@@ -239,6 +259,9 @@ class LocalManipulationController {
                        const Vec3& resultant, std::array<int, kNumFingers>* slot) const;
   // the plan of `contacts` by the grip solver (grip_solver); invalid with < 2 adjustable
   ForcePlan SolveGrip(const std::vector<PlannedContact>& contacts, const Vec3& resultant) const;
+  // ρ of the load floor from the load L and this tick's grip contacts
+  void UpdateLoadRatio(const SensorFrame& frame,
+                       const std::array<FingerAssignment, kNumFingers>& assignment);
 
   const HandModel model_;
   LocalControllerConfig config_;
@@ -258,6 +281,7 @@ class LocalManipulationController {
   std::array<double, kNumFingers> planned_force_{};  // last plan's magnitude per finger [N]
   Vec3 resultant_integral_ = Vec3::Zero();
   Vec3 load_ = Vec3::Zero();  // the inferred load L
+  double load_ratio_ = 0.0;   // ρ
   // load take-up: last tick's tips of the grip fingers in contact, the displacement each was
   // commanded, and the object's unexpected velocity v (EMA)
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};

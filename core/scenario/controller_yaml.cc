@@ -210,6 +210,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
          {{"all", TangentialPart::kAll},
           {"force", TangentialPart::kForce},
           {"internal", TangentialPart::kInternal}});
+  a.Visit("load_floor", &l.load_floor, Range::Closed(0, 1));
   a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
   a.Map("slip", [&](Archive& p) {
     p.Visit("speed", &l.slip_speed, Range::Closed(0, 10));

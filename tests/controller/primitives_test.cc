@@ -175,6 +175,77 @@ TEST_F(PrimitiveTest, AContactRunningOverTheFingertipRaisesItsSlipFactor) {
   EXPECT_LT(local.slip(kF), 1.2);
 }
 
+// the load floor (local_controller.h, load_floor): with the grip solver, a load the light
+// grip's friction cannot carry (ρ = |L| / (μ n g) > 1) raises every contact's floor to
+// min_force ρ^e; a light load (ρ <= 1) and e = 0 leave it at min_force
+TEST(LoadFloor, TheSolversFloorRisesWithTheInferredLoadOnly) {
+  // thumb and middle finger on a 2.5 cm object between them, 1 N each, held still; the
+  // target sits `error` above the estimate, so the resultant integral (the inferred load L)
+  // grows at resultant_i x error
+  const JointVector q = testing::GraspPosture();
+  const Finger fingers[2] = {Finger::kThumb, Finger::kMiddle};
+  const Vec3 centre = 0.5 * (Hand().TipPosition(fingers[0], HandModel::Slice(q, fingers[0])) +
+                             Hand().TipPosition(fingers[1], HandModel::Slice(q, fingers[1])));
+  SensorFrame frame;
+  frame.q = q;
+  for (Finger f : fingers) {
+    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
+    TactileReading& tac = frame.tactile[Index(f)];
+    tac.in_contact = true;
+    tac.force = 1.0;
+    tac.point = tip + Hand().tip_radius(f) * (centre - tip).normalized();
+  }
+  frame.object.valid = true;
+  frame.object.pose = Pose::Identity();
+  frame.object.pose.translation() = centre;
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) a[Index(f)].law = PrimitiveKind::kComposite;
+  // the last tick's smallest planned normal force and ρ, and the largest ρ of the run
+  auto run = [&](double load_floor, double error, double* rho) {
+    LocalControllerConfig config;
+    config.grip_solver = true;
+    config.normal_directions = true;
+    config.force.min_force = 0.6;
+    config.force.max_force = 10.0;
+    config.max_resultant = 4.0;
+    config.load_floor = load_floor;
+    LocalManipulationController local(Hand(), config);
+    local.Reset(frame);
+    ObjectTarget object;
+    object.active = true;
+    object.estimate = object.target = object.previous = frame.object.pose;
+    object.target.translation() += Vec3(0, 0, error);
+    object.previous = object.target;
+    double least = 1e9;
+    *rho = 0.0;
+    for (double t = 0; t < 1.0; t += 0.002) {
+      frame.t = t;
+      local.UpdateEstimate(frame);
+      const LocalOutput out = local.Step(frame, object, a);
+      if (!out.plan.valid) continue;
+      *rho = std::max(*rho, local.load_ratio());
+      least = 1e9;  // this tick's smallest planned normal force
+      for (double m : out.plan.magnitude) least = std::min(least, m);
+    }
+    return std::make_pair(least, local.load_ratio());
+  };
+  // C = (0.4 / 1.5) x 2 contacts x 1 N = 0.53 N; 2 mm of error: L -> 2 N in 1 s, ρ ~3.7
+  double rho = 0.0;
+  const auto heavy = run(0.5, 0.002, &rho);
+  EXPECT_GT(heavy.second, 3.0);
+  EXPECT_GE(heavy.first, 0.6 * std::sqrt(heavy.second) - 1e-6);  // at the end: min_force √ρ
+  EXPECT_GT(heavy.first, 1.0);
+  // 0.1 mm: L -> 0.1 N, ρ < 1: the floor stays
+  const auto light = run(0.5, 0.0001, &rho);
+  EXPECT_LT(rho, 1.0);
+  EXPECT_GT(rho, 0.0);
+  // off: no ratio, the solver keeps its floor
+  const auto off = run(0.0, 0.002, &rho);
+  EXPECT_EQ(rho, 0.0);
+  EXPECT_LT(off.first, heavy.first);
+  EXPECT_LT(light.first, heavy.first);
+}
+
 // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
 // is judged on the low-passed force, so a flickering 0.1 N reading still converges
 TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {

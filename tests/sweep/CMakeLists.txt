@@ -27,8 +27,8 @@ add_test(NAME object_matrix
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
 set_tests_properties(object_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE)
 
-# the heavy rows (150 g, 250 g) with the grip solver and its take-up set hold within the object
-# matrix's bounds (scenarios/sweeps/grip_solver_heavy.yaml; two runs, seconds)
+# the heavy rows (150, 200, 250 g) with the grip solver, its take-up set and the load floor hold
+# within the object matrix's bounds (scenarios/sweeps/grip_solver_heavy.yaml; three runs, seconds)
 add_test(NAME grip_solver_heavy
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
 set_tests_properties(grip_solver_heavy PROPERTIES LABELS "sweep" TIMEOUT 300
