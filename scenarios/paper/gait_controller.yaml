@@ -92,7 +92,14 @@ controller:
   # R F M T tilted the sphere 0.14-0.17 rad off its axis (M's re-grip and T's let-go rolling
   # it the same way within 0.2 s), R F T M 0.08-0.10. About x the travel order stays (R M F T):
   # there every pair order drops the 150 g sphere
-  gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0, grip_stall_time: 0.2}
+  # transition_off_axis_gain: during a let-go or a re-grip (the actions where the force plan's
+  # directions jump as the grip set changes and the sphere rolls) the error off the commanded
+  # axis is corrected at 0.03 per cycle instead of rotation_gain's 0.01; the rotate actions
+  # keep 0.01. With the pair order above, the axis matrix's worst tilt (+x, -x, -z: 0.103-0.114)
+  # falls to 0.049-0.091 rad over the 35 runs at 0.36-0.41 rad/s, the gait object matrix holds
+  # 17 of 17; at 0.05 the 6 cm capsule along y and the 9 cm cylinder's noise seed 2 drop
+  gait: {guard_dwell: 0.03, release_band: 0.15, off_axis_gain: 0, grip_stall_time: 0.2,
+         transition_off_axis_gain: 0.03}
   ik: {damping: 0.01, max_iterations: 8, null_gain: 0.05, max_joint_step: 0.2}
   convergence: {position_tolerance: 0.002, force_tolerance: 0.25, dwell: 0.1}
   grasp:
