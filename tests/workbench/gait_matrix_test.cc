@@ -38,15 +38,22 @@ constexpr Case kAxes[] = {{"PlusX", 1, 0, 0, 0.3},
                           {"MinusZ", 0, 0, -1, 0.3},
                           {"XY", M_SQRT1_2, M_SQRT1_2, 0, 0.2}};
 
-class GaitMatrix : public ::testing::TestWithParam<std::tuple<Case, int>> {};
+class GaitMatrix : public ::testing::TestWithParam<std::tuple<Case, int>> {
+ protected:
+  // gait_sphere turned about the case's axis with its seed, in a fresh folder (*dir)
+  auto Run(std::string* dir) const {
+    const auto& [c, seed] = GetParam();
+    std::ostringstream axis;
+    axis << "controller.tasks[1].axis=[" << c.x << "," << c.y << "," << c.z << "]";
+    *dir = testing::FreshDir("run");
+    return testing::RunPaper("gait_sphere", *dir, {axis.str(), "seed=" + std::to_string(seed)});
+  }
+};
 
 TEST_P(GaitMatrix, TurnsTheSphereTwoPiAboutTheCommandedAxis) {
   const auto& [c, seed] = GetParam();
-  std::ostringstream axis;
-  axis << "controller.tasks[1].axis=[" << c.x << "," << c.y << "," << c.z << "]";
-  const std::string dir = testing::FreshDir("run");
-  const auto r =
-      testing::RunPaper("gait_sphere", dir, {axis.str(), "seed=" + std::to_string(seed)});
+  std::string dir;
+  const auto r = Run(&dir);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(testing::Metric(r, "dropped"), 0.0);
   const auto m = testing::MeasureRotation(dir + "/trace.csv", Eigen::Vector3d(c.x, c.y, c.z));
@@ -68,12 +75,8 @@ TEST_P(GaitMatrix, TurnsTheSphereTwoPiAboutTheCommandedAxis) {
 
 // issue 10 item 2 (see the file's head): blocked by the engine, so disabled, not loosened
 TEST_P(GaitMatrix, DISABLED_ExplorersKeepTheirContact) {
-  const auto& [c, seed] = GetParam();
-  std::ostringstream axis;
-  axis << "controller.tasks[1].axis=[" << c.x << "," << c.y << "," << c.z << "]";
-  const std::string dir = testing::FreshDir("run");
-  const auto r =
-      testing::RunPaper("gait_sphere", dir, {axis.str(), "seed=" + std::to_string(seed)});
+  std::string dir;
+  const auto r = Run(&dir);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_GE(testing::Metric(r, "explore.contact_fraction"), 0.95);
   EXPECT_LE(testing::Metric(r, "explore.force_rms_error_N"), 0.03);
