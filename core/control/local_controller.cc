@@ -258,6 +258,23 @@ void LocalManipulationController::TangentialErrors(
                          *active, error);
 }
 
+ResultantReach LocalManipulationController::Reach(
+    const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment) const {
+  // the planned grip contacts touching now, their sensed normals and forces
+  std::vector<Vec3> normals;
+  std::vector<double> forces;
+  for (int i = 0; i < kNumFingers; ++i) {
+    const TactileReading& tac = frame.tactile[i];
+    if (assignment[i].law != PrimitiveKind::kComposite || assignment[i].force >= 0 ||
+        !tac.in_contact || normal_[i].isZero())
+      continue;
+    normals.push_back(normal_[i]);
+    forces.push_back(tac.force);
+  }
+  return NormalReach(normals, forces, config_.force.mu_min / config_.force.friction_margin,
+                     config_.resultant_span, config_.span_friction);
+}
+
 void LocalManipulationController::UpdateLoadRatio(
     const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment) {
   // C = μ n g: the friction the light grip (n planned contacts at grip_force) can carry in the
@@ -315,8 +332,16 @@ LocalOutput LocalManipulationController::Step(
     if (config_.uptake_time > 0) resultant_integral_ += (dt / config_.uptake_time) * damping;
     if (resultant_integral_.norm() > bound)
       resultant_integral_ *= bound / resultant_integral_.norm();
+    // anti-windup (resultant_span): the integral keeps only what the grip normals reach or
+    // the grip's friction can give, and so does the resultant
+    ResultantReach reach;
+    if (config_.resultant_span > 0) {
+      reach = Reach(frame, assignment);
+      resultant_integral_ = reach.Clamp(resultant_integral_);
+    }
     resultant = config_.resultant_p * e + resultant_integral_ + damping;
     if (resultant.norm() > bound) resultant *= bound / resultant.norm();
+    if (config_.resultant_span > 0) resultant = reach.Clamp(resultant);
   } else {
     resultant_integral_.setZero();
     load_.setZero();

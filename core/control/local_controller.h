@@ -21,6 +21,7 @@
 #include "core/control/grip_solver.h"
 #include "core/control/pose_estimator.h"
 #include "core/control/position_planner.h"
+#include "core/control/resultant_reach.h"
 #include "core/control/servo_force.h"
 #include "core/model/hand_model.h"
 
@@ -72,6 +73,14 @@ struct LocalControllerConfig {
   double resultant_d = 0.0;     // [N s/m]
   double uptake_time = 0.0;     // [s]; 0: the integral does not take the damping over
   double velocity_time = 0.01;  // [s]
+  // Anti-windup by the normals' reach (core/control/resultant_reach.h states the law): the
+  // integral (and the resultant) keep, along a direction the grip contacts' sensed normals do
+  // not reach, only the friction the grip presses for (span_friction x μ Σ ν_i, μ the assumed
+  // cone); along a direction they reach, the whole bound. resultant_span κ: a direction whose
+  // share of the normals' scatter is below κ x the main direction's counts as partly reached
+  // (w = share / κ). 0: off.
+  double resultant_span = 0.0;  // κ [-]
+  double span_friction = 1.0;   // φ [-]
   // Slip (force_planner.h, s_i of G1-G2). A grip contact that sticks stays where it is on the
   // fingertip: the composite law moves the tip with its contact (eq. 2), and the object rolling
   // on the tip moves the point slowly (the rotation's share, ~1 mm/s in the Fig. 8 task). A
@@ -238,6 +247,8 @@ class LocalManipulationController {
   double slip_speed(Finger f) const { return slip_speed_[Index(f)]; }
   // ρ = |L| / (μ n g) of the load floor (LocalControllerConfig::load_floor; 0 when off)
   double load_ratio() const { return load_ratio_; }
+  // the resultant PI's integral (the inferred load) [N]
+  const Vec3& resultant_integral() const { return resultant_integral_; }
   const LocalControllerConfig& config() const { return config_; }
   const HandModel& model() const { return model_; }
 
@@ -259,6 +270,9 @@ class LocalManipulationController {
                        const Vec3& resultant, std::array<int, kNumFingers>* slot) const;
   // the plan of `contacts` by the grip solver (grip_solver); invalid with < 2 adjustable
   ForcePlan SolveGrip(const std::vector<PlannedContact>& contacts, const Vec3& resultant) const;
+  // the bounds of the resultant by the grip normals' reach (resultant_span)
+  ResultantReach Reach(const SensorFrame& frame,
+                       const std::array<FingerAssignment, kNumFingers>& assignment) const;
   // ρ of the load floor from the load L and this tick's grip contacts
   void UpdateLoadRatio(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment);

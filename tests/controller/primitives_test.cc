@@ -246,6 +246,59 @@ TEST(LoadFloor, TheSolversFloorRisesWithTheInferredLoadOnly) {
   EXPECT_LT(light.first, heavy.first);
 }
 
+// the resultant's anti-windup (local_controller.h, resultant_span; resultant_reach.h): thumb and
+// middle finger pinch an object along one line, so their normals reach nothing across it; a
+// pose error across that line winds the integral up to its bound without the key and not at
+// all with it (φ = 0), while an error along the line is integrated either way
+TEST(ResultantReach, TheIntegralDoesNotWindUpWhereTheNormalsDoNotReach) {
+  const JointVector q = testing::GraspPosture();
+  const Finger fingers[2] = {Finger::kThumb, Finger::kMiddle};
+  const Vec3 tip_t = Hand().TipPosition(fingers[0], HandModel::Slice(q, fingers[0]));
+  const Vec3 tip_m = Hand().TipPosition(fingers[1], HandModel::Slice(q, fingers[1]));
+  const Vec3 centre = 0.5 * (tip_t + tip_m);
+  const Vec3 line = (tip_m - tip_t).normalized();
+  const Vec3 across = line.unitOrthogonal();
+  SensorFrame frame;
+  frame.q = q;
+  for (Finger f : fingers) {
+    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
+    TactileReading& tac = frame.tactile[Index(f)];
+    tac.in_contact = true;
+    tac.force = 1.0;
+    tac.point = tip + Hand().tip_radius(f) * (centre - tip).normalized();
+  }
+  frame.object.valid = true;
+  frame.object.pose = Pose::Identity();
+  frame.object.pose.translation() = centre;
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) a[Index(f)].law = PrimitiveKind::kComposite;
+  // the integral after 1 s with the target 2 mm off along `error`
+  auto run = [&](double span, const Vec3& error) {
+    LocalControllerConfig config;
+    config.max_resultant = 4.0;
+    config.resultant_span = span;
+    config.span_friction = 0.0;
+    LocalManipulationController local(Hand(), config);
+    local.Reset(frame);
+    ObjectTarget object;
+    object.active = true;
+    object.estimate = object.target = frame.object.pose;
+    object.target.translation() += 0.002 * error;
+    object.previous = object.target;
+    for (double t = 0; t < 1.0; t += 0.002) {
+      frame.t = t;
+      local.UpdateEstimate(frame);
+      local.Step(frame, object, a);
+    }
+    return local.resultant_integral();
+  };
+  // 2 mm at 1000 N/(m s): 2 N in 1 s
+  EXPECT_GT(std::abs(run(0.0, across).dot(across)), 1.5);
+  EXPECT_LT(run(0.1, across).norm(), 1e-6);
+  EXPECT_GT(run(0.1, line).dot(line), 1.5);
+  EXPECT_NEAR(run(0.1, line).dot(line), run(0.0, line).dot(line), 1e-9);
+}
+
 // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
 // is judged on the low-passed force, so a flickering 0.1 N reading still converges
 TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
