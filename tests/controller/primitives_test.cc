@@ -175,21 +175,16 @@ TEST_F(PrimitiveTest, AContactRunningOverTheFingertipRaisesItsSlipFactor) {
   EXPECT_LT(local.slip(kF), 1.2);
 }
 
-// the load floor (local_controller.h, load_floor): with the grip solver, a load the light
-// grip's friction cannot carry (ρ = |L| / (μ n g) > 1) raises every contact's floor to
-// min_force ρ^e; a light load (ρ <= 1) and e = 0 leave it at min_force
-TEST(LoadFloor, TheSolversFloorRisesWithTheInferredLoadOnly) {
-  // thumb and middle finger on a 2.5 cm object between them, 1 N each, held still; the
-  // target sits `error` above the estimate, so the resultant integral (the inferred load L)
-  // grows at resultant_i x error
-  const JointVector q = testing::GraspPosture();
-  const Finger fingers[2] = {Finger::kThumb, Finger::kMiddle};
-  const Vec3 centre = 0.5 * (Hand().TipPosition(fingers[0], HandModel::Slice(q, fingers[0])) +
-                             Hand().TipPosition(fingers[1], HandModel::Slice(q, fingers[1])));
+// thumb and middle finger pinching an object between their tips in the grasp posture, 1 N
+// each, held still (the object's pose: its centre, from vision)
+constexpr Finger kT = Finger::kThumb, kM = Finger::kMiddle;
+SensorFrame PinchFrame() {
   SensorFrame frame;
-  frame.q = q;
-  for (Finger f : fingers) {
-    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
+  frame.q = testing::GraspPosture();
+  const Vec3 centre = 0.5 * (Hand().TipPosition(kT, HandModel::Slice(frame.q, kT)) +
+                             Hand().TipPosition(kM, HandModel::Slice(frame.q, kM)));
+  for (Finger f : {kT, kM}) {
+    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(frame.q, f));
     TactileReading& tac = frame.tactile[Index(f)];
     tac.in_contact = true;
     tac.force = 1.0;
@@ -198,6 +193,18 @@ TEST(LoadFloor, TheSolversFloorRisesWithTheInferredLoadOnly) {
   frame.object.valid = true;
   frame.object.pose = Pose::Identity();
   frame.object.pose.translation() = centre;
+  return frame;
+}
+
+// the load floor (local_controller.h, load_floor): with the grip solver, a load the light
+// grip's friction cannot carry (ρ = |L| / (μ n g) > 1) raises every contact's floor to
+// min_force ρ^e; a light load (ρ <= 1) and e = 0 leave it at min_force
+TEST(LoadFloor, TheSolversFloorRisesWithTheInferredLoadOnly) {
+  // thumb and middle finger on a 2.5 cm object between them, 1 N each, held still; the
+  // target sits `error` above the estimate, so the resultant integral (the inferred load L)
+  // grows at resultant_i x error
+  const Finger fingers[2] = {kT, kM};
+  SensorFrame frame = PinchFrame();
   std::array<FingerAssignment, kNumFingers> a{};
   for (Finger f : fingers) a[Index(f)].law = PrimitiveKind::kComposite;
   // the last tick's smallest planned normal force and ρ, and the largest ρ of the run
@@ -251,25 +258,12 @@ TEST(LoadFloor, TheSolversFloorRisesWithTheInferredLoadOnly) {
 // pose error across that line winds the integral up to its bound without the key and not at
 // all with it (φ = 0), while an error along the line is integrated either way
 TEST(ResultantReach, TheIntegralDoesNotWindUpWhereTheNormalsDoNotReach) {
-  const JointVector q = testing::GraspPosture();
-  const Finger fingers[2] = {Finger::kThumb, Finger::kMiddle};
-  const Vec3 tip_t = Hand().TipPosition(fingers[0], HandModel::Slice(q, fingers[0]));
-  const Vec3 tip_m = Hand().TipPosition(fingers[1], HandModel::Slice(q, fingers[1]));
-  const Vec3 centre = 0.5 * (tip_t + tip_m);
-  const Vec3 line = (tip_m - tip_t).normalized();
+  const Finger fingers[2] = {kT, kM};
+  SensorFrame frame = PinchFrame();
+  const Vec3 line = (Hand().TipPosition(kM, HandModel::Slice(frame.q, kM)) -
+                     Hand().TipPosition(kT, HandModel::Slice(frame.q, kT)))
+                        .normalized();
   const Vec3 across = line.unitOrthogonal();
-  SensorFrame frame;
-  frame.q = q;
-  for (Finger f : fingers) {
-    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
-    TactileReading& tac = frame.tactile[Index(f)];
-    tac.in_contact = true;
-    tac.force = 1.0;
-    tac.point = tip + Hand().tip_radius(f) * (centre - tip).normalized();
-  }
-  frame.object.valid = true;
-  frame.object.pose = Pose::Identity();
-  frame.object.pose.translation() = centre;
   std::array<FingerAssignment, kNumFingers> a{};
   for (Finger f : fingers) a[Index(f)].law = PrimitiveKind::kComposite;
   // the integral after 1 s with the target 2 mm off along `error`
