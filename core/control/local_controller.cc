@@ -353,7 +353,9 @@ LocalOutput LocalManipulationController::Step(
   out.plan = PlanForces(frame, assignment, resultant, &slot);
   std::array<bool, kNumFingers> tangential{};
   std::array<Vec3, kNumFingers> tangent_error{};
-  if (config_.tangential_gain > 0 && config_.servo.kp > 0 && out.plan.valid)
+  // the release relief runs the loop only before the hand has an object target
+  const bool relief_over = config_.tangential_grasp_only && object.active;
+  if (config_.tangential_gain > 0 && config_.servo.kp > 0 && out.plan.valid && !relief_over)
     TangentialErrors(frame, assignment, out.plan, slot, &tangential, &tangent_error);
 
   for (Finger f : kAllFingers) {
@@ -434,8 +436,12 @@ LocalOutput LocalManipulationController::Step(
                                                    J, config_.servo.kp, config_.tangential_gain, dt,
                                                    config_.tangential_max_offset);
         } else {
-          // no plan or no contact: the offset goes at the loop's own rate
-          tangent_offset_[i] *= std::max(0.0, 1.0 - config_.tangential_gain * dt);
+          // no plan or no contact: the offset goes at the loop's own rate; after the release
+          // relief it stays, fading with the hold time
+          const double rate = relief_over && config_.tangential_hold_time > 0
+                                  ? 1.0 / config_.tangential_hold_time
+                                  : config_.tangential_gain;
+          tangent_offset_[i] *= std::max(0.0, 1.0 - rate * dt);
         }
         s.x_cmd += tangent_offset_[i];
         commanded_[i] = dp_ff;  // the object motion this contact was asked to follow

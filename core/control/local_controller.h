@@ -159,6 +159,23 @@ struct LocalControllerConfig {
   // what the loop closes of the tangential errors (servo_force.h): by default the resultant
   // and the squeeze, the moment about the object centre estimate left to the stiffness
   TangentialPart tangential_part = TangentialPart::kForce;
+  // When the loop runs. The release relief (`tangential_grasp_only`): only while the hand has
+  // no object target yet (the approach and the grasp, the human holding the object; the target
+  // comes with the release request, or with the hold), then each finger's offset δ stays and
+  // fades with tangential_hold_time (0: at the loop's own rate, 1/tangential_gain).
+  // Why: before the release the fingers press the object against the human's hold with forces
+  // nobody planned, and the release lets them go (the jump along +x). Measured in the Fig. 8
+  // grasp (150 g, the grip_solver_heavy set, true pad forces): the four pads' net force on the
+  // object before the release is +0.42 N along x, the thumb's friction +0.77 N (its cone 0.40),
+  // which is mostly that net force and a moment about the centre (the thumb's friction at the
+  // bottom of the sphere), not a squeeze: closing the errors during the grasp leaves the
+  // thumb's 0.68 N with `internal`, 0.31 N with `force` and 0.01 N with `all`. It is held in
+  // the command, not in the pads: stopping the loop at the release request brings the thumb
+  // back to 0.67 N within 20 ms (the offset fading at the loop's 50 ms). So the relief is only
+  // a relief if the offset stays. Not a default: the rows it was screened on
+  // (scenarios/sweeps/grip_solver_heavy.yaml's set, /work/helpers/anchor_findings.md).
+  bool tangential_grasp_only = false;
+  double tangential_hold_time = 0.0;  // [s]
   // The solver's floor follows the sensed load. The solver plans each contact's friction
   // inside the assumed cone, but a finger is closed on its sensed (normal) force only: the
   // friction a contact really carries is set by the fingers' stiffness and the position
@@ -249,6 +266,8 @@ class LocalManipulationController {
   double load_ratio() const { return load_ratio_; }
   // the resultant PI's integral (the inferred load) [N]
   const Vec3& resultant_integral() const { return resultant_integral_; }
+  // the tangential loop's offset δ of a finger (servo_force.h) [m]
+  const Vec3& tangent_offset(Finger f) const { return tangent_offset_[Index(f)]; }
   const LocalControllerConfig& config() const { return config_; }
   const HandModel& model() const { return model_; }
 

@@ -210,6 +210,8 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
          {{"all", TangentialPart::kAll},
           {"force", TangentialPart::kForce},
           {"internal", TangentialPart::kInternal}});
+  a.Visit("tangential_grasp_only", &l.tangential_grasp_only);
+  a.Visit("tangential_hold_time", &l.tangential_hold_time, Range::Closed(0, 1e6));
   a.Visit("load_floor", &l.load_floor, Range::Closed(0, 1));
   a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
   a.Map("slip", [&](Archive& p) {

@@ -140,6 +140,13 @@ TEST(ControllerYaml, TheTangentialForceLoopHasAGainABoundAndAPart) {
   EXPECT_NE(b.find("task.yaml:4: controller.tangential_max_offset"), std::string::npos) << b;
   const std::string p = Error(std::string(kGrasp) + "tangential_part: moment\n");
   EXPECT_NE(p.find("task.yaml:4: controller.tangential_part"), std::string::npos) << p;
+  EXPECT_EQ(Error(std::string(kGrasp) +
+                  "tangential_gain: 20\ntangential_grasp_only: true\ntangential_hold_time: 2\n"),
+            "");
+  const std::string h = Error(std::string(kGrasp) + "tangential_hold_time: -1\n");
+  EXPECT_NE(h.find("task.yaml:4: controller.tangential_hold_time"), std::string::npos) << h;
+  const std::string g = Error(std::string(kGrasp) + "tangential_grasp_only: 2\n");
+  EXPECT_NE(g.find("task.yaml:4: controller.tangential_grasp_only"), std::string::npos) << g;
 }
 
 }  // namespace

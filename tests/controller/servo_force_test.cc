@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/control/local_controller.h"
 #include "tests/controller/test_util.h"
 
 namespace inhand {
@@ -167,6 +168,77 @@ TEST(ServoForce, TheLoopDeliversThePlannedFrictionThroughTheServoStiffness) {
   for (int k = 0; k < 250; ++k)
     far = TangentialForceStep(far, Vec3(100, 0, 0) - n * n.x() * 100, n, J, kp, gain, dt, 0.01);
   EXPECT_NEAR(far.norm(), 0.01, 1e-12);
+}
+
+// the release relief (LocalControllerConfig::tangential_grasp_only): the loop runs while the
+// hand has no object target (the human holds the object), and the offsets it found stay once
+// the target comes (hold time), instead of fading at the loop's rate and handing the squeeze
+// back to the release
+TEST(ServoForce, TheReleaseReliefKeepsTheOffsetsItFoundBeforeTheRelease) {
+  // thumb and middle finger on a 2.5 cm object between them, pressing; the joints do not move
+  // (a held object), so the servo estimate is the controller's own push
+  const JointVector q = GraspPosture();
+  const Finger fingers[2] = {Finger::kThumb, Finger::kMiddle};
+  const Vec3 centre = 0.5 * (Hand().TipPosition(fingers[0], HandModel::Slice(q, fingers[0])) +
+                             Hand().TipPosition(fingers[1], HandModel::Slice(q, fingers[1])));
+  SensorFrame frame;
+  frame.q = q;
+  for (Finger f : fingers) {
+    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
+    TactileReading& tac = frame.tactile[Index(f)];
+    tac.in_contact = true;
+    tac.force = 1.0;
+    // off the tip-centre line, so the contact's normal is tilted against the finger
+    tac.point = tip + Hand().tip_radius(f) * (centre - tip + Vec3(0.004, 0.002, 0)).normalized();
+  }
+  frame.object.valid = true;
+  frame.object.pose = Pose::Identity();
+  frame.object.pose.translation() = centre;
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) a[Index(f)].law = PrimitiveKind::kComposite;
+  // the thumb's offset at the end of the grasp (0.3 s, no target) and 0.2 s after the target
+  // came
+  auto run = [&](bool relief, double hold_time, Vec3* before) {
+    LocalControllerConfig config;
+    config.grip_solver = true;
+    config.force.min_force = 0.6;
+    config.servo.kp = 2.0;
+    config.tangential_gain = 20.0;
+    config.tangential_part = TangentialPart::kAll;
+    config.tangential_grasp_only = relief;
+    config.tangential_hold_time = hold_time;
+    LocalManipulationController local(Hand(), config);
+    local.Reset(frame);
+    ObjectTarget object;
+    double t = 0.0;
+    for (; t < 0.3; t += 0.002) {
+      frame.t = t;
+      local.UpdateEstimate(frame);
+      local.Step(frame, object, a);
+    }
+    *before = local.tangent_offset(Finger::kThumb);
+    object.active = true;
+    object.estimate = object.target = object.previous = frame.object.pose;
+    for (; t < 0.5; t += 0.002) {
+      frame.t = t;
+      local.UpdateEstimate(frame);
+      local.Step(frame, object, a);
+    }
+    return local.tangent_offset(Finger::kThumb);
+  };
+  Vec3 always_before, kept_before, faded_before;
+  run(false, 0.0, &always_before);
+  const Vec3 kept = run(true, 1000.0, &kept_before);
+  const Vec3 faded = run(true, 0.0, &faded_before);
+  // before the target the relief is the loop itself
+  ASSERT_GT(kept_before.norm(), 1e-5);
+  EXPECT_LT((kept_before - always_before).norm(), 1e-12);
+  EXPECT_LT((faded_before - always_before).norm(), 1e-12);
+  // after it, the loop stops: the offset stays (1000 s: 0.02 % in 0.2 s) ...
+  EXPECT_LT((kept - kept_before).norm(), 1e-3 * kept_before.norm());
+  // ... or fades at the loop's rate (20/s: e^-4 in 0.2 s)
+  EXPECT_LT(faded.norm(), 0.05 * faded_before.norm());
+  EXPECT_GT(faded.norm(), 0.005 * faded_before.norm());
 }
 
 }  // namespace
