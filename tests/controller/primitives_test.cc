@@ -178,23 +178,7 @@ TEST_F(PrimitiveTest, AContactRunningOverTheFingertipRaisesItsSlipFactor) {
 // thumb and middle finger pinching an object between their tips in the grasp posture, 1 N
 // each, held still (the object's pose: its centre, from vision)
 constexpr Finger kT = Finger::kThumb, kM = Finger::kMiddle;
-SensorFrame PinchFrame() {
-  SensorFrame frame;
-  frame.q = testing::GraspPosture();
-  const Vec3 centre = 0.5 * (Hand().TipPosition(kT, HandModel::Slice(frame.q, kT)) +
-                             Hand().TipPosition(kM, HandModel::Slice(frame.q, kM)));
-  for (Finger f : {kT, kM}) {
-    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(frame.q, f));
-    TactileReading& tac = frame.tactile[Index(f)];
-    tac.in_contact = true;
-    tac.force = 1.0;
-    tac.point = tip + Hand().tip_radius(f) * (centre - tip).normalized();
-  }
-  frame.object.valid = true;
-  frame.object.pose = Pose::Identity();
-  frame.object.pose.translation() = centre;
-  return frame;
-}
+SensorFrame PinchFrame() { return testing::ThumbMiddleGrasp(); }
 
 // the load floor (local_controller.h, load_floor): with the grip solver, a load the light
 // grip's friction cannot carry (ρ = |L| / (μ n g) > 1) raises every contact's floor to

@@ -177,23 +177,9 @@ TEST(ServoForce, TheLoopDeliversThePlannedFrictionThroughTheServoStiffness) {
 TEST(ServoForce, TheReleaseReliefKeepsTheOffsetsItFoundBeforeTheRelease) {
   // thumb and middle finger on a 2.5 cm object between them, pressing; the joints do not move
   // (a held object), so the servo estimate is the controller's own push
-  const JointVector q = GraspPosture();
+  // off the tip-centre line, so each contact's normal is tilted against its finger
+  SensorFrame frame = testing::ThumbMiddleGrasp(Vec3(0.004, 0.002, 0));
   const Finger fingers[2] = {Finger::kThumb, Finger::kMiddle};
-  const Vec3 centre = 0.5 * (Hand().TipPosition(fingers[0], HandModel::Slice(q, fingers[0])) +
-                             Hand().TipPosition(fingers[1], HandModel::Slice(q, fingers[1])));
-  SensorFrame frame;
-  frame.q = q;
-  for (Finger f : fingers) {
-    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
-    TactileReading& tac = frame.tactile[Index(f)];
-    tac.in_contact = true;
-    tac.force = 1.0;
-    // off the tip-centre line, so the contact's normal is tilted against the finger
-    tac.point = tip + Hand().tip_radius(f) * (centre - tip + Vec3(0.004, 0.002, 0)).normalized();
-  }
-  frame.object.valid = true;
-  frame.object.pose = Pose::Identity();
-  frame.object.pose.translation() = centre;
   std::array<FingerAssignment, kNumFingers> a{};
   for (Finger f : fingers) a[Index(f)].law = PrimitiveKind::kComposite;
   // the thumb's offset at the end of the grasp (0.3 s, no target) and 0.2 s after the target
