@@ -11,8 +11,8 @@ namespace {
 // solved again; the level row (Σ f = total) joins only where the resultant rows alone leave
 // the sum below it (the level is a lower bound, not a compromise with the resultant).
 Eigen::VectorXd SolveBounded(const Eigen::MatrixXd& U, const Vec3& target,
-                             const Eigen::VectorXd& ref, const Eigen::VectorXd& lb, double ub,
-                             double total, double lambda) {
+                             const Eigen::VectorXd& ref, const Eigen::VectorXd& lb,
+                             const Eigen::VectorXd& ub, double total, double lambda) {
   const int m = static_cast<int>(ref.size());
   std::vector<int> held(m, 0);  // -1 at lb, +1 at ub
   bool level = false;
@@ -23,7 +23,7 @@ Eigen::VectorXd SolveBounded(const Eigen::MatrixXd& U, const Vec3& target,
     std::vector<int> free;
     for (int k = 0; k < m; ++k) {
       if (held[k] != 0) {
-        f[k] = held[k] < 0 ? lb[k] : ub;
+        f[k] = held[k] < 0 ? lb[k] : ub[k];
         rhs -= f[k] * U.col(k);
         rest -= f[k];
       } else {
@@ -53,7 +53,7 @@ Eigen::VectorXd SolveBounded(const Eigen::MatrixXd& U, const Vec3& target,
     const Eigen::VectorXd x = A.ldlt().solve(Uf.transpose() * t + lambda * rf);
     for (int j = 0; j < nf; ++j) f[free[j]] = x[j];
     Eigen::VectorXd clamped = f;
-    for (int k = 0; k < m; ++k) clamped[k] = std::clamp(f[k], lb[k], std::max(lb[k], ub));
+    for (int k = 0; k < m; ++k) clamped[k] = std::clamp(f[k], lb[k], std::max(lb[k], ub[k]));
     if (!level && clamped.sum() < total - 1e-9) {
       // the level binds: start the bounds again with its row
       level = true;
@@ -65,14 +65,14 @@ Eigen::VectorXd SolveBounded(const Eigen::MatrixXd& U, const Vec3& target,
       if (f[k] < lb[k] - 1e-12) {
         held[k] = -1;
         changed = true;
-      } else if (f[k] > ub + 1e-12) {
+      } else if (f[k] > ub[k] + 1e-12) {
         held[k] = 1;
         changed = true;
       }
     }
     if (!changed) break;
   }
-  for (int k = 0; k < m; ++k) f[k] = std::clamp(f[k], lb[k], std::max(lb[k], ub));
+  for (int k = 0; k < m; ++k) f[k] = std::clamp(f[k], lb[k], std::max(lb[k], ub[k]));
   return f;
 }
 
@@ -107,19 +107,22 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
     }
   }
   double mean = 0, least = 1e300, slip = 0;
-  Eigen::VectorXd lb(m);
+  Eigen::VectorXd lb(m), ub(m);
   for (int k = 0; k < m; ++k) {
     const int i = balancing[k];
     mean += dist[i] / m;
     least = std::min(least, dist[i]);
     const double s = std::max(1.0, contacts[i].slip);
     slip += s / m;
-    lb[k] = std::min(config_.max_force, config_.min_force * s);
+    ub[k] = contacts[i].max_force >= 0 ? std::min(config_.max_force, contacts[i].max_force)
+                                       : config_.max_force;
+    lb[k] = std::min(ub[k], config_.min_force * s);
   }
   if (mean < 1e-9) return plan;
-  const double ub = config_.max_force;
+  // the most the level can be: every contact at its bound
+  const double top = ub.mean();
   // (G2) before the friction term: the light-object level, raised where contacts slip
-  double level = std::min(ub, config_.grip_force * slip);
+  double level = std::min(top, config_.grip_force * slip);
   // reference in the null space of the direction matrix, scaled to the grip levels
   const double alpha = std::max(level / mean, least > 1e-9 ? config_.min_force / least : 0.0);
 
@@ -145,7 +148,7 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
     f = SolveBounded(U, -b, ref, lb, ub, m * level, config_.regularization);
     const double g = friction_level(f);
     if (g > level + 1e-9) {
-      level = std::min(ub, g);
+      level = std::min(top, g);
       ref *= level / std::max(1e-12, ref.mean());
       f = SolveBounded(U, -b, ref, lb, ub, m * level, config_.regularization);
       friction_level(f);
@@ -167,14 +170,19 @@ ForcePlan ForcePlanner::Plan(const std::vector<PlannedContact>& contacts,
     solve(alpha);
     const double g = friction_level(f);
     if (g > level + 1e-9) {
-      level = std::min(ub, g);
+      level = std::min(top, g);
       solve(std::max(alpha, level / mean));
       friction_level(f);
     }
   }
   plan.grip_level = level;
+  {
+    const double capacity = config_.mu_min / config_.friction_margin * f.sum();
+    const double r = plan.friction_load.norm();
+    if (r > capacity + 1e-9) plan.undelivered = plan.friction_load * (1.0 - capacity / r);
+  }
   plan.saturated =
-      f.maxCoeff() >= ub - 1e-9 ||
+      (f - ub).maxCoeff() >= -1e-9 ||
       config_.friction_margin * plan.friction_load.norm() > config_.mu_min * f.sum() + 1e-9;
   for (int k = 0; k < m; ++k) plan.magnitude[balancing[k]] = f[k];
   for (int i = 0; i < n; ++i) {

@@ -28,8 +28,10 @@
 // cone of the true µ was left: a contact the assumed µ does not describe). The level is a
 // LOWER bound on the mean (the resultant rows may ask for more: a heavy object resting on the
 // thumb needs the thumb's force above the level, not a compromise with it), each contact's
-// force lies in [min_force * s_i, max_force] (max_force: what a finger can press), and where
-// (G1) cannot be met below max_force the plan says so (saturated).
+// force lies in [min_force * s_i, max_force_i] (max_force_i: what finger i can press, the
+// config's max_force or lower where the caller states the finger's own bound), and where (G1)
+// cannot be met below the bounds the plan says so (saturated). A finger at its bound leaves the
+// rest of the resultant to the others (the bounded least squares), or to friction.
 //
 // inputs: contact points (palm frame), optional fixed forces, desired resultant. outputs: per
 // contact a unit direction (the force the finger applies to the object) and a magnitude.
@@ -59,6 +61,8 @@ struct PlannedContact {
   // towards the centroid; the magnitudes then come from the least squares alone
   Vec3 direction = Vec3::Zero();
   double slip = 1.0;  // s_i >= 1: this contact slips, its minimum force and the level rise
+  // >= 0: what this finger can press in its posture (finger_bound.h), below max_force [N]
+  double max_force = -1.0;
 };
 
 struct ForcePlan {
@@ -69,8 +73,11 @@ struct ForcePlan {
   Vec3 resultant_moment = Vec3::Zero();  // about the centroid
   double grip_level = 0.0;               // g of (G2), the mean the plan was held to [N]
   Vec3 friction_load = Vec3::Zero();     // r: the resultant friction must carry [N]
-  bool saturated = false;                // (G1) or a minimum needs more than max_force
-  bool valid = false;                    // false with fewer than two balancing contacts
+  // the part of the resultant the plan cannot deliver: the friction load beyond what the
+  // assumed cone carries at the planned forces (the grip solver: R - Σ f_i) [N]
+  Vec3 undelivered = Vec3::Zero();
+  bool saturated = false;  // (G1) or a minimum needs more than max_force
+  bool valid = false;      // false with fewer than two balancing contacts
 };
 
 class ForcePlanner {

@@ -128,14 +128,16 @@ GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const V
       T(rows - 1, j) = 1.0;       // level row
       cost[j] = 1.0;              // each edge's normal part is 1
     }
-    const double lo = contacts[i].min_force >= 0 ? contacts[i].min_force : k.min_force;
+    const double top = contacts[i].max_normal >= 0 ? std::min(cap, contacts[i].max_normal) : cap;
+    double lo = contacts[i].min_force >= 0 ? contacts[i].min_force : k.min_force;
+    if (contacts[i].max_normal >= 0) lo = std::min(lo, top);
     T(6 + 2 * a, c_con + 3 * a) = -1.0;     // s
     T(6 + 2 * a, c_con + 3 * a + 1) = 1.0;  // a
     T(6 + 2 * a, cols) = lo;
     cost[c_con + 3 * a + 1] = k.penalty;
     basis[6 + 2 * a] = c_con + 3 * a + 1;
     T(6 + 2 * a + 1, c_con + 3 * a + 2) = 1.0;  // w
-    T(6 + 2 * a + 1, cols) = cap;
+    T(6 + 2 * a + 1, cols) = top;
     basis[6 + 2 * a + 1] = c_con + 3 * a + 2;
   }
   T(rows - 1, c_lev) = -1.0;

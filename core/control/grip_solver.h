@@ -15,14 +15,15 @@
 //     min Σ ν_i                                                              (S1)
 //     Σ f_i = R - Σ_fixed,   Σ (p_i - c) x f_i = M - Σ_fixed (p_j - c) x f_j  (S2)
 //     f_i in the pyramid  { Σ_k λ_ik (n_i + μ t_ik), λ_ik >= 0 }             (S3)
-//     min_force <= ν_i <= max_force / sqrt(1 + μ²)   (so |f_i| <= max_force) (S4)
+//     min_force <= ν_i <= min(max_force / sqrt(1 + μ²), ν̄_i)  (|f_i| <= max_force) (S4)
 //     Σ ν_i >= n g                                                           (S5)
 // μ = mu_min / friction_margin is the ASSUMED coefficient (a controller parameter, never the
 // object's), the t_ik `edges` unit tangents evenly around n_i: the pyramid is inscribed in
 // the cone of μ, so every planned force lies inside it. g is the light-object grip level (the
 // planner's grip_force x slip): a light object keeps the grip it has today, and (S1) then only
-// chooses where the extra normal force goes. Contacts with a set force (an exploring finger's
-// 0.1 N) press along their normal with it and enter (S2)'s right-hand side.
+// chooses where the extra normal force goes. ν̄_i is the finger's own bound where the caller
+// gives one (finger_bound.h; a floor above it is lowered to it). Contacts with a set force (an
+// exploring finger's 0.1 N) press along their normal with it and enter (S2)'s right-hand side.
 //
 // (S1)-(S5) is a small LP (3-4 contacts x 4-8 edges, 6 equality rows). It is solved by a dense
 // simplex in which the equality rows (the moment rows scaled by 1/L, L the contacts' spread,
@@ -55,6 +56,9 @@ struct GripContact {
   Vec3 normal = Vec3::Zero();  // unit, into the object
   double fixed_force = -1.0;   // >= 0: pressed along the normal with this force, not planned
   double min_force = -1.0;     // < 0: the config's min_force [N]
+  // >= 0: the most this finger's normal part may be (finger_bound.h: what it can press in its
+  // posture); the config's cap of (S4) still applies [N]
+  double max_normal = -1.0;
 };
 
 struct GripSolution {

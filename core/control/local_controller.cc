@@ -30,6 +30,8 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   estimator_.Reset();
   resultant_integral_ = load_ = velocity_ = Vec3::Zero();
   load_ratio_ = 0.0;
+  force_bound_.fill(-1.0);
+  undelivered_.setZero();
   gripping_.fill(false);
   tip_point_valid_.fill(false);
   slip_speed_.fill(0.0);
@@ -138,9 +140,20 @@ bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
   return estimator_.Update(frame.object, grip, points, tips);
 }
 
+double LocalManipulationController::ForceBound(Finger f, const SensorFrame& frame) const {
+  const int i = Index(f);
+  if (normal_[i].isZero()) return -1.0;
+  const FingerBound b =
+      FingerForceBound(model_, f, HandModel::Slice(frame.q, f), contact_[i], normal_[i],
+                       config_.force.mu_min / config_.force.friction_margin, config_.servo.kp,
+                       config_.composite.max_force_offset);
+  const double v = b.Value(config_.finger_bound);
+  return std::isfinite(v) ? v : -1.0;
+}
+
 ForcePlan LocalManipulationController::PlanForces(
     const SensorFrame& frame, const std::array<FingerAssignment, kNumFingers>& assignment,
-    const Vec3& resultant, std::array<int, kNumFingers>* slot) const {
+    const Vec3& resultant, std::array<int, kNumFingers>* slot) {
   std::vector<PlannedContact> contacts;
   slot->fill(-1);
   for (Finger f : kAllFingers) {
@@ -153,6 +166,9 @@ ForcePlan LocalManipulationController::PlanForces(
     if (a.law == PrimitiveKind::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
     if (config_.normal_directions || config_.grip_solver) c.direction = normal_[i];
     c.slip = slip_[i];
+    force_bound_[i] = -1.0;
+    if (config_.finger_bound > 0 && c.fixed_force < 0)
+      c.max_force = force_bound_[i] = ForceBound(f, frame);
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
   }
@@ -203,6 +219,7 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
     grip[k].normal = c.direction;
     grip[k].fixed_force = c.fixed_force;
     grip[k].min_force = config_.force.min_force * c.slip * floor;
+    grip[k].max_normal = c.max_force;
     if (c.fixed_force < 0) {
       ++adjustable;
       slip += c.slip;
@@ -227,6 +244,8 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
     plan.resultant_moment += (contacts[k].point - plan.centroid).cross(f);
     plan.friction_load -= s.normal[k] * n;
   }
+  if (s.residual_force > grip_solver_.config().tolerance)
+    plan.undelivered = resultant - plan.resultant_force;
   plan.saturated = !s.feasible;
   plan.valid = true;
   return plan;
@@ -328,8 +347,18 @@ LocalOutput LocalManipulationController::Step(
                  std::max(config_.max_resultant, config_.resultant_margin * load_.norm()));
     // load take-up: damping of the object's unexpected motion, taken over by the integral
     const Vec3 damping = -config_.resultant_d * velocity_;
-    resultant_integral_ += config_.resultant_i * dt * e;
-    if (config_.uptake_time > 0) resultant_integral_ += (dt / config_.uptake_time) * damping;
+    if (config_.finger_bound > 0 && config_.finger_bound_windup > 0 && !undelivered_.isZero()) {
+      // anti-windup (finger_bound_windup): no further integration along what the last plan
+      // could not deliver, and that part taken back out
+      Vec3 step = config_.resultant_i * dt * e;
+      if (config_.uptake_time > 0) step += (dt / config_.uptake_time) * damping;
+      const Vec3 d = undelivered_.normalized();
+      step -= std::max(0.0, step.dot(d)) * d;
+      resultant_integral_ += step - std::min(1.0, dt / config_.finger_bound_windup) * undelivered_;
+    } else {
+      resultant_integral_ += config_.resultant_i * dt * e;
+      if (config_.uptake_time > 0) resultant_integral_ += (dt / config_.uptake_time) * damping;
+    }
     if (resultant_integral_.norm() > bound)
       resultant_integral_ *= bound / resultant_integral_.norm();
     // anti-windup (resultant_span): the integral keeps only what the grip normals reach or
@@ -351,6 +380,7 @@ LocalOutput LocalManipulationController::Step(
   LocalOutput out;
   std::array<int, kNumFingers> slot;
   out.plan = PlanForces(frame, assignment, resultant, &slot);
+  if (config_.finger_bound > 0) undelivered_ = out.plan.valid ? out.plan.undelivered : Vec3::Zero();
   std::array<bool, kNumFingers> tangential{};
   std::array<Vec3, kNumFingers> tangent_error{};
   // the release relief runs the loop only before the hand has an object target

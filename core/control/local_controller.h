@@ -16,6 +16,7 @@
 #include <array>
 
 #include "core/control/composite_controller.h"
+#include "core/control/finger_bound.h"
 #include "core/control/finger_ik.h"
 #include "core/control/force_planner.h"
 #include "core/control/grip_solver.h"
@@ -194,6 +195,27 @@ struct LocalControllerConfig {
   // 4.35 N), e = 0 leaves 200 g sliding, e = 0.5 holds 150, 200 and 250 g (gate findings).
   // 0: off (the floor is min_force s_i).
   double load_floor = 0.0;  // [-]
+  // Never ask a finger more than it can deliver (core/control/finger_bound.h states the law).
+  // Each grip contact's normal force is bounded by what its finger can press in its present
+  // posture: the servos' effort limit (the hand's spec, the URDF's `effort`) through the contact
+  // point's Jacobian, and the force channel's deepest command (composite.max_force_offset)
+  // through the servo's tip stiffness (servo.kp), each along the sensed normal with the assumed
+  // cone's friction (force.mu_min / force.friction_margin); finger_bound is the share of that
+  // bound planned (0: off, every finger bounded by force.max_force alone). The force planner's
+  // bounded least squares and the grip solver's (S4) take it per contact, so a finger at its
+  // bound leaves the rest of the resultant to the others.
+  // Measured before (Fig. 8 task on a 6 x 5 x 4.4 cm ellipsoid): the planner asked the thumb
+  // 3.5 N from the release on, it delivered 2.34 N (grip error 0.335), the depth at its bound.
+  double finger_bound = 0.0;  // [-]
+  // Anti-windup of the resultant PI while the plan cannot deliver the resultant (a finger at its
+  // bound, the others at theirs or at their floors, friction beyond the assumed cone): the part
+  // E the plan leaves undelivered (the grip solver: R - Σ f_i; the force planner: the friction
+  // load r beyond μ Σ f_i) is not integrated further (the integral's step along E is dropped)
+  // and is taken back out of the integral within finger_bound_windup [s] (back-calculation:
+  // dI/dt = K_i e - E / finger_bound_windup), so the resultant asked for stays one the hand can
+  // press instead of winding up on what a bounded finger cannot. 0: no anti-windup. Only with
+  // finger_bound.
+  double finger_bound_windup = 0.05;  // [s]
 };
 
 // the law of a finger is the DMPL primitive driving it (PrimitiveKind, core/common/types.h)
@@ -268,6 +290,10 @@ class LocalManipulationController {
   const Vec3& resultant_integral() const { return resultant_integral_; }
   // the tangential loop's offset δ of a finger (servo_force.h) [m]
   const Vec3& tangent_offset(Finger f) const { return tangent_offset_[Index(f)]; }
+  // the last plan's bound on a grip finger's normal force (finger_bound; < 0: none) [N] and the
+  // part of the resultant that plan left undelivered (finger_bound_windup) [N]
+  double force_bound(Finger f) const { return force_bound_[Index(f)]; }
+  const Vec3& undelivered() const { return undelivered_; }
   const LocalControllerConfig& config() const { return config_; }
   const HandModel& model() const { return model_; }
 
@@ -286,7 +312,9 @@ class LocalManipulationController {
   double ServoStiffness(Finger f, const JointVector& q, const Vec3& u) const;
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
-                       const Vec3& resultant, std::array<int, kNumFingers>* slot) const;
+                       const Vec3& resultant, std::array<int, kNumFingers>* slot);
+  // what finger f can press on its contact now (finger_bound), < 0 unknown [N]
+  double ForceBound(Finger f, const SensorFrame& frame) const;
   // the plan of `contacts` by the grip solver (grip_solver); invalid with < 2 adjustable
   ForcePlan SolveGrip(const std::vector<PlannedContact>& contacts, const Vec3& resultant) const;
   // the bounds of the resultant by the grip normals' reach (resultant_span)
@@ -315,6 +343,8 @@ class LocalManipulationController {
   Vec3 resultant_integral_ = Vec3::Zero();
   Vec3 load_ = Vec3::Zero();  // the inferred load L
   double load_ratio_ = 0.0;   // ρ
+  std::array<double, kNumFingers> force_bound_{};
+  Vec3 undelivered_ = Vec3::Zero();  // E of the last plan
   // load take-up: last tick's tips of the grip fingers in contact, the displacement each was
   // commanded, and the object's unexpected velocity v (EMA)
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};

@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -66,6 +67,7 @@ HandModel::Chain ReadChain(const urdf::ModelInterface& model, Finger f, const st
     if (!j.limits) Fail(origin, "joint '" + j.name + "' has no limits");
     out.lower = j.limits->lower;
     out.upper = j.limits->upper;
+    out.effort = std::max(0.0, j.limits->effort);
     pending = Pose::Identity();
   }
   if (next != kJointsPerFinger)
@@ -150,6 +152,12 @@ TipJacobian HandModel::Jacobian(Finger f, const FingerJoints& q) const {
   TipJacobian J;
   TipPositionAndJacobian(f, q, &p, &J);
   return J;
+}
+
+FingerJoints HandModel::Effort(Finger f) const {
+  FingerJoints v;
+  for (int j = 0; j < kJointsPerFinger; ++j) v[j] = chains_[Index(f)].joints[j].effort;
+  return v;
 }
 
 FingerJoints HandModel::Lower(Finger f) const {

@@ -25,6 +25,8 @@ class HandModel {
     Pose origin = Pose::Identity();   // fixed transforms before this joint folded in
     Vec3 axis = Vec3::UnitX();        // unit, in the joint frame
     double lower = 0.0, upper = 0.0;  // [rad]
+    // the servo's torque limit (the URDF's `effort`, the hand's spec) [N m]; 0: not stated
+    double effort = 0.0;
   };
   struct Chain {
     std::array<Joint, kJointsPerFinger> joints;
@@ -52,6 +54,8 @@ class HandModel {
   TipJacobian PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const;
 
   double tip_radius(Finger f) const { return chains_[Index(f)].tip_radius; }
+  // the joints' torque limits [N m] (0 where the URDF states none)
+  FingerJoints Effort(Finger f) const;
   FingerJoints Lower(Finger f) const;
   FingerJoints Upper(Finger f) const;
   JointVector Lower() const;

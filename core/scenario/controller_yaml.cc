@@ -213,6 +213,8 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("tangential_grasp_only", &l.tangential_grasp_only);
   a.Visit("tangential_hold_time", &l.tangential_hold_time, Range::Closed(0, 1e6));
   a.Visit("load_floor", &l.load_floor, Range::Closed(0, 1));
+  a.Visit("finger_bound", &l.finger_bound, Range::Closed(0, 1));
+  a.Visit("finger_bound_windup", &l.finger_bound_windup, Range::Closed(0, 60));
   a.Visit("max_lost_time", &l.max_lost_time, Range::Closed(0, 10));
   a.Map("slip", [&](Archive& p) {
     p.Visit("speed", &l.slip_speed, Range::Closed(0, 10));
