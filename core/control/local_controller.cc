@@ -31,7 +31,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   resultant_integral_ = load_ = velocity_ = Vec3::Zero();
   load_ratio_ = 0.0;
   force_bound_.fill(-1.0);
-  undelivered_.setZero();
+  undelivered_ = bound_undelivered_ = Vec3::Zero();
   gripping_.fill(false);
   tip_point_valid_.fill(false);
   slip_speed_.fill(0.0);
@@ -172,6 +172,27 @@ ForcePlan LocalManipulationController::PlanForces(
     (*slot)[i] = static_cast<int>(contacts.size());
     contacts.push_back(c);
   }
+  ForcePlan plan = PlanContacts(contacts, resultant, *slot);
+  if (config_.finger_bound <= 0 || !plan.valid) return plan;
+  // the part of the resultant the fingers at their bounds leave undelivered: what the plan
+  // lacks against the same plan without the bounds (finger_bound_windup)
+  bool binding = false;
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    binding |= contacts[k].max_force >= 0 && plan.magnitude[k] >= contacts[k].max_force - 1e-6;
+  bound_undelivered_.setZero();
+  if (!binding) return plan;
+  for (PlannedContact& c : contacts) c.max_force = -1.0;
+  const ForcePlan free = PlanContacts(contacts, resultant, *slot);
+  if (free.valid) {
+    const Vec3 e = plan.undelivered - free.undelivered;
+    if (e.dot(plan.undelivered) > 0) bound_undelivered_ = e;
+  }
+  return plan;
+}
+
+ForcePlan LocalManipulationController::PlanContacts(
+    std::vector<PlannedContact> contacts, const Vec3& resultant,
+    const std::array<int, kNumFingers>& slot) const {
   if (config_.grip_solver) {
     const ForcePlan plan = SolveGrip(contacts, resultant);
     if (plan.valid) return plan;
@@ -180,7 +201,7 @@ ForcePlan LocalManipulationController::PlanForces(
     // the normal forces the last plan pressed with (a new contact: the grip level)
     std::vector<BalanceContact> balance(contacts.size());
     for (Finger f : kAllFingers) {
-      const int i = Index(f), k = (*slot)[i];
+      const int i = Index(f), k = slot[i];
       if (k < 0) continue;
       const PlannedContact& c = contacts[k];
       balance[k].point = c.point;
@@ -380,7 +401,7 @@ LocalOutput LocalManipulationController::Step(
   LocalOutput out;
   std::array<int, kNumFingers> slot;
   out.plan = PlanForces(frame, assignment, resultant, &slot);
-  if (config_.finger_bound > 0) undelivered_ = out.plan.valid ? out.plan.undelivered : Vec3::Zero();
+  if (config_.finger_bound > 0) undelivered_ = out.plan.valid ? bound_undelivered_ : Vec3::Zero();
   std::array<bool, kNumFingers> tangential{};
   std::array<Vec3, kNumFingers> tangent_error{};
   // the release relief runs the loop only before the hand has an object target

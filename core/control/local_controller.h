@@ -207,14 +207,16 @@ struct LocalControllerConfig {
   // Measured before (Fig. 8 task on a 6 x 5 x 4.4 cm ellipsoid): the planner asked the thumb
   // 3.5 N from the release on, it delivered 2.34 N (grip error 0.335), the depth at its bound.
   double finger_bound = 0.0;  // [-]
-  // Anti-windup of the resultant PI while the plan cannot deliver the resultant (a finger at its
-  // bound, the others at theirs or at their floors, friction beyond the assumed cone): the part
-  // E the plan leaves undelivered (the grip solver: R - Σ f_i; the force planner: the friction
-  // load r beyond μ Σ f_i) is not integrated further (the integral's step along E is dropped)
+  // Anti-windup of the resultant PI for a finger at its bound: while a finger's bound limits
+  // the plan, the part E of the resultant the bounds leave undelivered (ForcePlan::undelivered,
+  // the grip solver's R - Σ f_i or the planner's friction load beyond μ Σ f_i, against the same
+  // plan without the bounds) is not integrated further (the integral's step along E is dropped)
   // and is taken back out of the integral within finger_bound_windup [s] (back-calculation:
-  // dI/dt = K_i e - E / finger_bound_windup), so the resultant asked for stays one the hand can
-  // press instead of winding up on what a bounded finger cannot. 0: no anti-windup. Only with
-  // finger_bound.
+  // dI/dt = K_i e - E / finger_bound_windup), so the resultant asked for stays one the bounded
+  // fingers can press. What the assumed cone alone cannot deliver is left to the integral: the
+  // object's true friction carries more (measured: taking that out too drops the 250 g sphere
+  // under the grip solver's set, its plan saturated at the thumb's cap). 0: no anti-windup.
+  // Only with finger_bound.
   double finger_bound_windup = 0.05;  // [s]
 };
 
@@ -291,7 +293,7 @@ class LocalManipulationController {
   // the tangential loop's offset δ of a finger (servo_force.h) [m]
   const Vec3& tangent_offset(Finger f) const { return tangent_offset_[Index(f)]; }
   // the last plan's bound on a grip finger's normal force (finger_bound; < 0: none) [N] and the
-  // part of the resultant that plan left undelivered (finger_bound_windup) [N]
+  // part of the resultant its bounds left undelivered (finger_bound_windup) [N]
   double force_bound(Finger f) const { return force_bound_[Index(f)]; }
   const Vec3& undelivered() const { return undelivered_; }
   const LocalControllerConfig& config() const { return config_; }
@@ -313,6 +315,9 @@ class LocalManipulationController {
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
                        const Vec3& resultant, std::array<int, kNumFingers>* slot);
+  // the plan of these contacts (grip solver, moment balance, force planner)
+  ForcePlan PlanContacts(std::vector<PlannedContact> contacts, const Vec3& resultant,
+                         const std::array<int, kNumFingers>& slot) const;
   // what finger f can press on its contact now (finger_bound), < 0 unknown [N]
   double ForceBound(Finger f, const SensorFrame& frame) const;
   // the plan of `contacts` by the grip solver (grip_solver); invalid with < 2 adjustable
@@ -344,7 +349,8 @@ class LocalManipulationController {
   Vec3 load_ = Vec3::Zero();  // the inferred load L
   double load_ratio_ = 0.0;   // ρ
   std::array<double, kNumFingers> force_bound_{};
-  Vec3 undelivered_ = Vec3::Zero();  // E of the last plan
+  Vec3 undelivered_ = Vec3::Zero();        // E of the last plan
+  Vec3 bound_undelivered_ = Vec3::Zero();  // ... of this tick's, while planning
   // load take-up: last tick's tips of the grip fingers in contact, the displacement each was
   // commanded, and the object's unexpected velocity v (EMA)
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};
