@@ -25,13 +25,20 @@ SensorFrame GraspFrame() {
 }
 
 // range(0): 1 = the grip solver (LP, core/control/grip_solver.h), range(1) its pyramid sides,
-// range(2): 1 = the tangential force loop (core/control/servo_force.h, the hand's kp 2)
+// range(2): 1 = the tangential force loop (core/control/servo_force.h, the hand's kp 2),
+// range(3): the per-finger force bound (core/control/finger_bound.h): 1 = share 1 (here above
+// every planned force: one bound per grip contact and tick), 2 = share 0.1 (every grip finger at
+// its bound: the plan is made twice each tick, for the anti-windup)
 void BM_LocalControllerTick(benchmark::State& state) {
   LocalControllerConfig config;
   config.grip_solver = state.range(0) != 0;
   config.grip_edges = static_cast<int>(state.range(1));
   if (state.range(2) != 0) {
     config.tangential_gain = 20.0;
+    config.servo.kp = 2.0;
+  }
+  if (state.range(3) != 0) {
+    config.finger_bound = state.range(3) == 1 ? 1.0 : 0.1;
     config.servo.kp = 2.0;
   }
   LocalManipulationController local(testing::Hand(), config);
@@ -55,10 +62,14 @@ void BM_LocalControllerTick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LocalControllerTick)
-    ->Args({0, 4, 0})
-    ->Args({1, 4, 0})
-    ->Args({1, 8, 0})
-    ->Args({1, 4, 1});
+    ->Args({0, 4, 0, 0})
+    ->Args({0, 4, 0, 1})
+    ->Args({0, 4, 0, 2})
+    ->Args({1, 4, 0, 0})
+    ->Args({1, 4, 0, 1})
+    ->Args({1, 4, 0, 2})
+    ->Args({1, 8, 0, 0})
+    ->Args({1, 4, 1, 0});
 
 // the grip solver alone: a 3-finger grasp of a 150 g sphere plus an explorer
 void BM_GripSolver(benchmark::State& state) {
