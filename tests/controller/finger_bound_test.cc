@@ -86,6 +86,19 @@ TEST(FingerBound, OffsetBoundIsTheDeepestCommandThroughTheServoCompliance) {
   EXPECT_DOUBLE_EQ(b.Value(0.9), 0.9 * std::min(b.effort, b.offset));
 }
 
+// a thumb below pushing up, two fingers above pushing down (the planner's and the solver's
+// contacts: `normal` is the member holding the force direction)
+template <class Contact>
+std::vector<Contact> ThumbUnderTwo(Vec3 Contact::*normal) {
+  std::vector<Contact> c(3);
+  c[0].point = Vec3(0.09, 0, 0.03);
+  c[1].point = Vec3(0.09, 0.02, 0.08);
+  c[2].point = Vec3(0.09, -0.02, 0.08);
+  c[0].*normal = Vec3::UnitZ();
+  c[1].*normal = c[2].*normal = -Vec3::UnitZ();
+  return c;
+}
+
 // the force planner holds a bounded finger to its bound and the others take the share; what
 // no finger can press is the plan's undelivered part
 TEST(FingerBound, ForcePlannerKeepsABoundedFingerAtItsBound) {
@@ -96,12 +109,7 @@ TEST(FingerBound, ForcePlannerKeepsABoundedFingerAtItsBound) {
   c.max_force = 6.0;
   const ForcePlanner planner(c);
   // a thumb below pushing up, two fingers above pushing down: 3 N up asked
-  std::vector<PlannedContact> p(3);
-  p[0].point = Vec3(0.09, 0, 0.03);
-  p[0].direction = Vec3::UnitZ();
-  p[1].point = Vec3(0.09, 0.02, 0.08);
-  p[2].point = Vec3(0.09, -0.02, 0.08);
-  p[1].direction = p[2].direction = -Vec3::UnitZ();
+  std::vector<PlannedContact> p = ThumbUnderTwo(&PlannedContact::direction);
   const Vec3 R(0, 0, 3.0);
   const ForcePlan free = planner.Plan(p, R);
   ASSERT_TRUE(free.valid);
@@ -130,12 +138,7 @@ TEST(FingerBound, ForcePlannerKeepsABoundedFingerAtItsBound) {
 
 TEST(FingerBound, GripSolverKeepsABoundedFingerAtItsBound) {
   const GripSolver solver({.mu = 0.4 / 1.5, .edges = 8, .min_force = 0.3, .max_force = 6.0});
-  std::vector<GripContact> c(3);
-  c[0].point = Vec3(0.09, 0, 0.03);
-  c[0].normal = Vec3::UnitZ();
-  c[1].point = Vec3(0.09, 0.02, 0.08);
-  c[2].point = Vec3(0.09, -0.02, 0.08);
-  c[1].normal = c[2].normal = -Vec3::UnitZ();
+  std::vector<GripContact> c = ThumbUnderTwo(&GripContact::normal);
   const Vec3 centroid = GripSolver::Centroid(c);
   const Vec3 centre(0.09, 0, 0.055), R(0, 0, 1.5);
   const Vec3 M = (centre - centroid).cross(R);
