@@ -358,6 +358,9 @@ LocalOutput LocalManipulationController::Step(
     m_fb = position_planner_.Feedback(object.estimate, object.target, object.axis,
                                       object.off_axis_gain);
     const Vec3 e = object.target.translation() - object.estimate.translation();
+    // the translation feedback's noise deadband (LocalControllerConfig::noise_deadband)
+    const double s = config_.noise_deadband * estimator_.position_noise().norm();
+    if (s > 0) m_fb.translation() *= e.squaredNorm() / (e.squaredNorm() + s * s);
     // the inferred load: the integral (what holding the object has needed), low-passed; the
     // bound on the resultant follows it with a margin, from max_resultant up to max_force
     const double w = config_.load_time > 0 ? std::min(1.0, dt / config_.load_time) : 1.0;

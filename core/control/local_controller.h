@@ -82,6 +82,19 @@ struct LocalControllerConfig {
   // (w = share / κ). 0: off.
   double resultant_span = 0.0;  // κ [-]
   double span_friction = 1.0;   // φ [-]
+  // Noise deadband of the translation feedback. Two loops correct the same position error
+  // e = O'.t - O.t on the vision-fed estimate: the force PI above and the position channel's
+  // translation feedback (position.translation_gain: the contacts move by that share of e per
+  // cycle, ~15/s). What vision's noise leaves in the estimate (σ_e, the estimator's
+  // position_noise(): ~0.65 mm per axis at 0.5 cm, 30 Hz, τ 1 s) is a slow wander the
+  // feedback follows and the fingers then carry into the object, a translation within the grasp
+  // that rolls and turns it (measured with the take-up set on the 0.5 cm noise rows: the
+  // integral winds 0.5-0.7 N off its noise-free value, 0.006-0.009 rad RMS against 0.003 noise
+  // free; translation_gain 0.01 instead of 0.03 gives 0.004 but drops 250 g). The feedback's
+  // translation is scaled by |e|² / (|e|² + (c |σ_e|)²), c = noise_deadband: an error within
+  // the noise is corrected slowly (the PI still holds the load), a sag of a released weight
+  // (millimetres) at once; exact vision (σ_e = 0) changes nothing. 0: off.
+  double noise_deadband = 0.0;  // c [-]
   // Slip (force_planner.h, s_i of G1-G2). A grip contact that sticks stays where it is on the
   // fingertip: the composite law moves the tip with its contact (eq. 2), and the object rolling
   // on the tip moves the point slowly (the rotation's share, ~1 mm/s in the Fig. 8 task). A

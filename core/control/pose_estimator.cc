@@ -22,6 +22,7 @@ void PoseEstimator::Reset() {
   tracking_ = 0;
   variance_.setZero();
   innovation_.setZero();
+  position_noise_.setZero();
   anchored_.fill(false);
 }
 
@@ -135,8 +136,9 @@ bool PoseEstimator::Step(const PoseEstimate& vision, const std::array<bool, kNum
       innovation_.setZero();
     } else {
       const double dt = std::max(0.0, vision.stamp - stamp_);
-      pose_.translation() +=
-          Gain(dt, config_.position_time) * (vision.pose.translation() - pose_.translation());
+      const double g = Gain(dt, config_.position_time);
+      pose_.translation() += g * (vision.pose.translation() - pose_.translation());
+      position_noise_ = std::sqrt(g / (2 - g)) * vision.position_sigma;
       if (sigma.isZero()) {
         const Quat q = Quat(pose_.linear())
                            .slerp(Gain(dt, config_.orientation_time), Quat(vision.pose.linear()))

@@ -85,6 +85,10 @@ class PoseEstimator {
   int tracking_contacts() const { return tracking_; }
   // P per palm axis [rad²] (zero while vision is exact)
   const Vec3& orientation_variance() const { return variance_; }
+  // the standard deviation of vision's position noise left in the estimate, per palm axis [m]:
+  // the stated σ_k through the pull of each frame, g = 1 - exp(-Δt/τ), stationary
+  // σ_k sqrt(g / (2 - g)) (an EMA of white noise); zero while vision states no accuracy
+  const Vec3& position_noise() const { return position_noise_; }
   const PoseEstimatorConfig& config() const { return config_; }
 
  private:
@@ -108,6 +112,7 @@ class PoseEstimator {
   int tracking_ = 0;
   Vec3 variance_ = Vec3::Zero();                // P per palm axis [rad²]
   Vec3 innovation_ = Vec3::Zero();              // m per palm axis [rad]
+  Vec3 position_noise_ = Vec3::Zero();          // [m]
   std::array<Vec3, kNumFingers> anchor_{};      // contact points in the object frame
   std::array<Vec3, kNumFingers> tip_anchor_{};  // and in their fingertip's frame
   std::array<bool, kNumFingers> anchored_{};

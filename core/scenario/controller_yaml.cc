@@ -262,6 +262,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("load_time", &l.load_time, Range::Closed(0, 60));
     p.Visit("resultant_d", &l.resultant_d, Range::Closed(0, 1e4));
     p.Visit("uptake_time", &l.uptake_time, Range::Closed(0, 60));
+    p.Visit("noise_deadband", &l.noise_deadband, Range::Closed(0, 100));
     p.Visit("velocity_time", &l.velocity_time, Range::Closed(0, 10));
     p.Visit("resultant_span", &l.resultant_span, Range::Closed(0, 1));
     p.Visit("span_friction", &l.span_friction, Range::Closed(0, 10));

@@ -81,6 +81,46 @@ TEST(PoseEstimator, AveragesVisionNoiseWhileTheContactsHold) {
   EXPECT_LT(std::sqrt(sq / count), 0.0025);
 }
 
+// the noise vision leaves in the position estimate (what the translation feedback's deadband
+// scales with, LocalControllerConfig::noise_deadband): stated, and as measured
+TEST(PoseEstimator, StatesThePositionNoiseItLeavesInTheEstimate) {
+  PoseEstimatorConfig c;
+  c.position_time = 1.0;
+  PoseEstimator est(c);
+  const Pose truth = At(0, Vec3(0.085, 0, 0.055));
+  const Vec3 sigma(0.005, 0.002, 0.0);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Vec3 sq = Vec3::Zero();
+  int count = 0;
+  PoseEstimate held;
+  for (int k = 0; k < 500 * 60; ++k) {  // 60 s at 500 Hz, vision at 25 Hz
+    if (k % 20 == 0) {
+      held = PoseEstimate{true, (k / 20) * 0.04, truth};
+      held.pose.translation() += sigma.cwiseProduct(Vec3(n(rng), n(rng), n(rng)));
+      held.position_sigma = sigma;
+    }
+    est.Update(held, kAllGrip, Points(truth));
+    if (k > 500 * 5) {
+      sq += (est.pose().translation() - truth.translation()).cwiseAbs2();
+      ++count;
+    }
+  }
+  // g = 1 - exp(-0.04): σ sqrt(g / (2 - g)) = 0.14 σ
+  const double g = 1 - std::exp(-0.04);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(est.position_noise()[k], sigma[k] * std::sqrt(g / (2 - g)), 1e-12) << k;
+    // the estimate's error is what it states (an EMA of the noise; the contacts hold it)
+    EXPECT_NEAR(std::sqrt(sq[k] / count), est.position_noise()[k], 0.2 * sigma[k] * 0.14) << k;
+  }
+  EXPECT_GT(est.position_noise().x(), 6e-4);
+  // exact vision states none
+  PoseEstimator exact(c);
+  exact.Update(PoseEstimate{true, 0.0, truth}, kAllGrip, Points(truth));
+  exact.Update(PoseEstimate{true, 0.04, truth}, kAllGrip, Points(truth));
+  EXPECT_TRUE(exact.position_noise().isZero());
+}
+
 TEST(PoseEstimator, WithoutGripContactsItLowPassesVision) {
   PoseEstimatorConfig c;
   c.position_time = 0.1;
