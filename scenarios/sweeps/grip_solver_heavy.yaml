@@ -21,6 +21,11 @@ set:
   controller.position.max_resultant: 4
   controller.position.resultant_d: 20
   controller.position.uptake_time: 0.05
+  # the translation feedback's noise deadband (core/control/local_controller.h): without it the
+  # set follows the 0.5 cm vision noise (p5mm rows 0.0044-0.0093 rad, the paper's noisy sphere
+  # 0.0060 > 0.0053); with 2: 0.0031-0.0045 (sphere 0.0035), 0.5 cm + 0.05 rad seeds 1-8
+  # 0.021-0.030. Exact vision (these rows): no change
+  controller.position.noise_deadband: 2
 metrics:
   - orientation.rms_error_rad
   - orientation.final_error_rad

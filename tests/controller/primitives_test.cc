@@ -275,122 +275,125 @@ TEST(ResultantReach, TheIntegralDoesNotWindUpWhereTheNormalsDoNotReach) {
   EXPECT_LT(run(0.1, across).norm(), 1e-6);
   EXPECT_GT(run(0.1, line).dot(line), 1.5);
   EXPECT_NEAR(run(0.1, line).dot(line), run(0.0, line).dot(line), 1e-9);
-  TEST(NoiseDeadband, AnErrorWithinTheVisionNoiseMovesTheContactsLessASagAsBefore) {
-    // thumb and middle finger on a 2.5 cm object between them, both manipulating; the target
-    // sits `error` beside the estimate; vision states its position noise `sigma`
-    const Finger fingers[2] = {kT, kM};
-    const SensorFrame frame = PinchFrame();
-    std::array<FingerAssignment, kNumFingers> a{};
-    for (Finger f : fingers) {
-      a[Index(f)].law = PrimitiveKind::kComposite;
-      a[Index(f)].manipulating = true;
-    }
-    // the thumb's command after two ticks (two vision frames 1/30 s apart)
-    auto command = [&](double deadband, double gain, double error, double sigma) {
-      LocalControllerConfig config;
-      config.normal_directions = true;
-      config.noise_deadband = deadband;
-      config.position.translation_gain = gain;
-      config.estimator.position_time = 1.0;
-      LocalManipulationController local(Hand(), config);
-      SensorFrame v = frame;
-      v.object.position_sigma = Vec3::Constant(sigma);
-      local.Reset(v);
-      ObjectTarget object;
-      object.active = true;
-      object.estimate = object.target = object.previous = v.object.pose;
-      object.target.translation() += Vec3(0, error, 0);
-      object.previous = object.target;
-      Vec3 x = Vec3::Zero();
-      for (int k = 0; k < 2; ++k) {
-        v.t = v.object.stamp = k / 30.0;
-        local.UpdateEstimate(v);
-        x = local.Step(v, object, a).finger[Index(kT)].x_cmd;
-      }
-      return x;
-    };
-    // the feedback's share of the command: against the same run without translation feedback
-    auto feedback = [&](double deadband, double error, double sigma) {
-      return (command(deadband, 0.03, error, sigma) - command(deadband, 0.0, error, sigma)).norm();
-    };
-    // 0.5 cm vision: the estimate keeps ~0.7 mm per axis, 1.2 mm in all; c 1.5: s = 1.8 mm
-    const double sigma = 0.005;
-    ASSERT_GT(feedback(0.0, 0.0005, sigma), 1e-6);
-    // 0.5 mm: within the noise, (0.5² / (0.5² + 1.8²)) ~ 7 % of the feedback
-    EXPECT_LT(feedback(1.5, 0.0005, sigma), 0.15 * feedback(0.0, 0.0005, sigma));
-    // 8 mm (a released weight's sag): ~95 %
-    EXPECT_GT(feedback(1.5, 0.008, sigma), 0.9 * feedback(0.0, 0.008, sigma));
-    // exact vision: nothing changes
-    EXPECT_EQ(command(1.5, 0.03, 0.0005, 0.0), command(0.0, 0.03, 0.0005, 0.0));
-  }
+}
 
-  // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
-  // is judged on the low-passed force, so a flickering 0.1 N reading still converges
-  TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
-    ConvergenceConfig c;  // dwell 0.1 s, band max(25 %, 0.03 N), filter 0.03 s
-    FingerHybridControl p(Vec3(0.08, 0, 0.09), 0.1, c, 0.4);
-    FingerView v;
-    v.tip = Vec3(0.08, 0, 0.09);
-    v.direction = -Vec3::UnitZ();
-    v.tactile.in_contact = true;
-    v.force_desired = 0.9;  // what the grip asked for last tick
-    v.tactile.force = 0.9;
-    FingerAssignment a = p.Assign(v);
-    EXPECT_EQ(a.law, PrimitiveKind::kHybrid);
-    EXPECT_NEAR(a.force, 0.9, 1e-12);
-    EXPECT_NEAR(p.ForceAt(0.2), 0.5, 1e-12);  // smoothstep half way
-    EXPECT_NEAR(p.ForceAt(0.4), 0.1, 1e-12);
-    EXPECT_NEAR(p.ForceAt(5.0), 0.1, 1e-12);
-    // the reading alternates 0.06 / 0.14 N: every single sample is out of the 0.03 N band
-    double t = 0, converged_at = -1;
-    for (int k = 1; k <= 500 && converged_at < 0; ++k) {
-      t = 0.002 * k;
-      v.t = t;
-      v.force_desired = a.force;
-      v.tactile.force = std::max(0.0, p.ForceAt(t)) + (k % 2 ? 0.04 : -0.04);
-      a = p.Assign(v);
-      EXPECT_GE(a.force, 0.1 - 1e-12);
-      if (p.Converged()) converged_at = t;
+TEST(NoiseDeadband, AnErrorWithinTheVisionNoiseMovesTheContactsLessASagAsBefore) {
+  // thumb and middle finger on a 2.5 cm object between them, both manipulating; the target
+  // sits `error` beside the estimate; vision states its position noise `sigma`
+  const Finger fingers[2] = {kT, kM};
+  const SensorFrame frame = PinchFrame();
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) {
+    a[Index(f)].law = PrimitiveKind::kComposite;
+    a[Index(f)].manipulating = true;
+  }
+  // the thumb's command step in the third tick (vision frames 1/30 s apart: the estimator
+  // states its noise from the second on)
+  auto command = [&](double deadband, double gain, double error, double sigma) {
+    LocalControllerConfig config;
+    config.normal_directions = true;
+    config.noise_deadband = deadband;
+    config.position.translation_gain = gain;
+    config.estimator.position_time = 1.0;
+    LocalManipulationController local(Hand(), config);
+    SensorFrame v = frame;
+    v.object.position_sigma = Vec3::Constant(sigma);
+    local.Reset(v);
+    ObjectTarget object;
+    object.active = true;
+    object.estimate = object.target = object.previous = v.object.pose;
+    object.target.translation() += Vec3(0, error, 0);
+    object.previous = object.target;
+    Vec3 x[3];
+    for (int k = 0; k < 3; ++k) {
+      v.t = v.object.stamp = k / 30.0;
+      local.UpdateEstimate(v);
+      x[k] = local.Step(v, object, a).finger[Index(kT)].x_cmd;
     }
-    // not before the ramp is done (+ dwell), but soon after
-    EXPECT_GT(converged_at, 0.4 + c.dwell - 1e-9);
-    EXPECT_LT(converged_at, 0.4 + c.dwell + 0.15);
-  }
+    return Vec3(x[2] - x[1]);
+  };
+  // the feedback's share of the command: against the same run without translation feedback
+  auto feedback = [&](double deadband, double error, double sigma) {
+    return (command(deadband, 0.03, error, sigma) - command(deadband, 0.0, error, sigma)).norm();
+  };
+  // 0.5 cm vision: the estimate keeps ~0.7 mm per axis, 1.2 mm in all; c 1.5: s = 1.8 mm
+  const double sigma = 0.005;
+  ASSERT_GT(feedback(0.0, 0.0005, sigma), 1e-6);
+  // 0.5 mm: within the noise, (0.5² / (0.5² + 1.8²)) ~ 7 % of the feedback
+  EXPECT_LT(feedback(1.5, 0.0005, sigma), 0.15 * feedback(0.0, 0.0005, sigma));
+  // 8 mm (a released weight's sag): ~95 %
+  EXPECT_GT(feedback(1.5, 0.008, sigma), 0.9 * feedback(0.0, 0.008, sigma));
+  // exact vision: nothing changes
+  EXPECT_EQ(command(1.5, 0.03, 0.0005, 0.0), command(0.0, 0.03, 0.0005, 0.0));
+}
 
-  TEST(FingerHybridControl, NoRampWhenTheFingerAlreadyExplores) {
-    FingerHybridControl p(Vec3::Zero(), 0.1, ConvergenceConfig{}, 0.4);
-    FingerView v;
-    v.tactile.in_contact = true;
-    v.tactile.force = 0.1;
-    v.force_desired = 0.1;
-    double t = 0;
-    for (int k = 0; k < 100 && !p.Converged(); ++k) {
-      v.t = t = 0.002 * k;
-      EXPECT_NEAR(p.Assign(v).force, 0.1, 1e-12);
-    }
-    EXPECT_TRUE(p.Converged());
-    EXPECT_LT(t, 0.15);
+// a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
+// is judged on the low-passed force, so a flickering 0.1 N reading still converges
+TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
+  ConvergenceConfig c;  // dwell 0.1 s, band max(25 %, 0.03 N), filter 0.03 s
+  FingerHybridControl p(Vec3(0.08, 0, 0.09), 0.1, c, 0.4);
+  FingerView v;
+  v.tip = Vec3(0.08, 0, 0.09);
+  v.direction = -Vec3::UnitZ();
+  v.tactile.in_contact = true;
+  v.force_desired = 0.9;  // what the grip asked for last tick
+  v.tactile.force = 0.9;
+  FingerAssignment a = p.Assign(v);
+  EXPECT_EQ(a.law, PrimitiveKind::kHybrid);
+  EXPECT_NEAR(a.force, 0.9, 1e-12);
+  EXPECT_NEAR(p.ForceAt(0.2), 0.5, 1e-12);  // smoothstep half way
+  EXPECT_NEAR(p.ForceAt(0.4), 0.1, 1e-12);
+  EXPECT_NEAR(p.ForceAt(5.0), 0.1, 1e-12);
+  // the reading alternates 0.06 / 0.14 N: every single sample is out of the 0.03 N band
+  double t = 0, converged_at = -1;
+  for (int k = 1; k <= 500 && converged_at < 0; ++k) {
+    t = 0.002 * k;
+    v.t = t;
+    v.force_desired = a.force;
+    v.tactile.force = std::max(0.0, p.ForceAt(t)) + (k % 2 ? 0.04 : -0.04);
+    a = p.Assign(v);
+    EXPECT_GE(a.force, 0.1 - 1e-12);
+    if (p.Converged()) converged_at = t;
   }
+  // not before the ramp is done (+ dwell), but soon after
+  EXPECT_GT(converged_at, 0.4 + c.dwell - 1e-9);
+  EXPECT_LT(converged_at, 0.4 + c.dwell + 0.15);
+}
 
-  TEST(ObjectCompositeManipulation, TargetsFollowTheProfile) {
-    ObjectCompositeManipulation m(
-        ObjectMotionProfile({{Vec3(0.2, 0, 0), Vec3::Zero(), 1.0}}, Interpolation::kLinear),
-        {Finger::kThumb, Finger::kFore});
-    Pose O0 = Pose::Identity();
-    O0.translation() = Vec3(0.09, 0, 0.05);
-    m.Start(O0, 0.0);
-    ObjectTarget t = m.Target(O0, 0.5, false);
-    EXPECT_TRUE(t.active);
-    EXPECT_NEAR(Eigen::AngleAxisd(t.target.linear()).angle(), 0.1, 1e-12);
-    t = m.Target(O0, 0.6, true);  // paused: no progress
-    EXPECT_NEAR(Eigen::AngleAxisd(t.target.linear()).angle(), 0.1, 1e-12);
-    EXPECT_FALSE(m.Done());
-    t = m.Target(O0, 1.0, false);
-    EXPECT_FALSE(m.Done());
-    t = m.Target(O0, 1.2, false);
-    EXPECT_TRUE(m.Done());
-    EXPECT_TRUE(t.target.translation().isApprox(O0.translation()));
+TEST(FingerHybridControl, NoRampWhenTheFingerAlreadyExplores) {
+  FingerHybridControl p(Vec3::Zero(), 0.1, ConvergenceConfig{}, 0.4);
+  FingerView v;
+  v.tactile.in_contact = true;
+  v.tactile.force = 0.1;
+  v.force_desired = 0.1;
+  double t = 0;
+  for (int k = 0; k < 100 && !p.Converged(); ++k) {
+    v.t = t = 0.002 * k;
+    EXPECT_NEAR(p.Assign(v).force, 0.1, 1e-12);
   }
+  EXPECT_TRUE(p.Converged());
+  EXPECT_LT(t, 0.15);
+}
+
+TEST(ObjectCompositeManipulation, TargetsFollowTheProfile) {
+  ObjectCompositeManipulation m(
+      ObjectMotionProfile({{Vec3(0.2, 0, 0), Vec3::Zero(), 1.0}}, Interpolation::kLinear),
+      {Finger::kThumb, Finger::kFore});
+  Pose O0 = Pose::Identity();
+  O0.translation() = Vec3(0.09, 0, 0.05);
+  m.Start(O0, 0.0);
+  ObjectTarget t = m.Target(O0, 0.5, false);
+  EXPECT_TRUE(t.active);
+  EXPECT_NEAR(Eigen::AngleAxisd(t.target.linear()).angle(), 0.1, 1e-12);
+  t = m.Target(O0, 0.6, true);  // paused: no progress
+  EXPECT_NEAR(Eigen::AngleAxisd(t.target.linear()).angle(), 0.1, 1e-12);
+  EXPECT_FALSE(m.Done());
+  t = m.Target(O0, 1.0, false);
+  EXPECT_FALSE(m.Done());
+  t = m.Target(O0, 1.2, false);
+  EXPECT_TRUE(m.Done());
+  EXPECT_TRUE(t.target.translation().isApprox(O0.translation()));
+}
 
 }  // namespace
 }  // namespace inhand
