@@ -14,7 +14,19 @@ controller:
   # object, the margin on its cone, the most a finger is asked to press [N]
   mu_min: 0.4
   friction_margin: 1.5
-  max_force: 4.0
+  max_force: 4.5
+  # the grip by friction feasibility (core/control/grip_solver.h): each grip contact's full
+  # force inside the assumed cone, the forces summing to the resultant the position PI asks
+  # for (the unknown load) with no moment about the object centre estimate; the thumb carries a
+  # weight and F, M, R stay near their floor. The floor follows the sensed load (load_floor e:
+  # min_force max(1, rho)^e, core/control/local_controller.h); the force channel moves the
+  # command along the finger's stiffness (stiffness_push) and by its compliance times the
+  # desired force's change (servo_kp, the hand's 2 N m/rad). With the take-up below it holds
+  # 150-250 g (the planner of the paper's G1-G2 dropped them: docs/status.md, "the heavy rows")
+  grip_solver: true
+  load_floor: 0.5
+  stiffness_push: 1
+  servo_kp: 2
   # no grip contact below this [N]: light contacts slip first (stick-slip chatter on the
   # side fingers) and give the least torque about the thumb-middle axis
   min_force: 0.6
@@ -35,13 +47,22 @@ controller:
     translation_gain: 0.03
     resultant_p: 100             # N/m: position error -> desired resultant force
     resultant_i: 1000            # N/(m s)
-    max_resultant: 1.5           # N
+    max_resultant: 4             # N
+    # load take-up: the resultant also opposes the object's unexpected motion seen at the grip
+    # tips (N s/m, over uptake_time), so a weight the human hands over is taken in ticks
+    resultant_d: 20
+    uptake_time: 0.05
+    # translation feedback scaled by |e|^2 / (|e|^2 + (c sigma_e)^2), sigma_e the noise the
+    # estimator states vision leaves in its position: with the take-up the feedback otherwise
+    # follows the 0.5 cm noise's wander (the noisy Fig. 8 sphere 0.0060 rad RMS, with it 0.0035);
+    # exact vision: no change
+    noise_deadband: 2
   composite:
     # mostly integral: the P term turns contact bounces into command steps (0.002 / 0.04: the
     # cylinder's M grip-force error 0.22 of desired; 0.0005 / 0.08: 0.12)
     force_p: 0.0005
     force_i: 0.08
-    max_force_offset: 0.02
+    max_force_offset: 0.06       # m: how deep the force channel may press (the heavy grip's thumb)
     max_lead: 0.008
     tangent_gain: 3.0
     max_speed: 0.04
