@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/control/contact_slip.h"
 #include "core/control/moment_balance.h"
 
 namespace inhand {
@@ -75,23 +76,44 @@ void LocalManipulationController::UpdateSlip(const SensorFrame& frame, double dt
       config_.slip_filter_time > 0 ? std::min(1.0, dt / config_.slip_filter_time) : 1.0;
   const double relax =
       config_.slip_relax_time > 0 ? std::min(1.0, dt / config_.slip_relax_time) : 1.0;
+  std::array<Pose, kNumFingers> tips;
+  std::array<bool, kNumFingers> grip{};
+  SlipContacts contacts;
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     const TactileReading& tac = frame.tactile[i];
     // only a grip contact slips in the sense of G1 (an explorer slides on purpose)
-    if (!tac.in_contact || law_[i] != PrimitiveKind::kComposite) {
+    grip[i] = tac.in_contact && law_[i] == PrimitiveKind::kComposite;
+    if (!grip[i]) continue;
+    tips[i] = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
+    if (!tip_point_valid_[i]) continue;
+    contacts.use[i] = true;
+    contacts.before[i] = slip_point_[i];
+    contacts.after[i] = tips[i] * tip_point_[i];
+    contacts.normal[i] = normal_[i];
+  }
+  // relative: the slide against the motion the other contacts fit (contact_slip.h)
+  const SlipEstimate relative =
+      config_.slip_relative && dt > 0 ? ContactSlip(contacts) : SlipEstimate{};
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    const TactileReading& tac = frame.tactile[i];
+    if (!grip[i]) {
       tip_point_valid_[i] = false;
       slip_speed_[i] = 0.0;
       slip_[i] += relax * (1.0 - slip_[i]);
       continue;
     }
-    const Pose tip = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
-    const Vec3 local = tip.inverse() * tac.point;
+    const Vec3 local = tips[i].inverse() * tac.point;
     if (tip_point_valid_[i] && dt > 0) {
-      const double speed = (local - tip_point_[i]).norm() / dt;
-      slip_speed_[i] += w * (speed - slip_speed_[i]);
+      // the contact point's run over the fingertip, or its slide on the object
+      const double run = config_.slip_relative
+                             ? (relative.valid[i] ? relative.slide[i].norm() : 0.0)
+                             : (local - tip_point_[i]).norm();
+      slip_speed_[i] += w * (run / dt - slip_speed_[i]);
     }
     tip_point_[i] = local;
+    slip_point_[i] = tac.point;
     tip_point_valid_[i] = true;
     if (slip_speed_[i] > config_.slip_speed)
       slip_[i] = std::min(config_.max_slip, slip_[i] + config_.slip_rise * dt);
@@ -228,7 +250,8 @@ ForcePlan LocalManipulationController::PlanContacts(
 ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContact>& contacts,
                                                  const Vec3& resultant) const {
   ForcePlan plan;
-  // the floor follows the load (LocalControllerConfig::load_floor)
+  // the floor follows the load (LocalControllerConfig::load_floor) and the slip seen at the
+  // contact (s_i): two reasons for the same floor, the larger counts
   const double floor =
       config_.load_floor > 0 ? std::pow(std::max(1.0, load_ratio_), config_.load_floor) : 1.0;
   std::vector<GripContact> grip(contacts.size());
@@ -239,7 +262,7 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
     grip[k].point = c.point;
     grip[k].normal = c.direction;
     grip[k].fixed_force = c.fixed_force;
-    grip[k].min_force = config_.force.min_force * c.slip * floor;
+    grip[k].min_force = config_.force.min_force * std::max(c.slip, floor);
     grip[k].max_normal = c.max_force;
     if (c.fixed_force < 0) {
       ++adjustable;

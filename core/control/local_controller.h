@@ -108,7 +108,18 @@ struct LocalControllerConfig {
   double max_slip = 2.0;           // [-]
   double slip_relax_time = 2.0;    // [s]
   double slip_filter_time = 0.02;  // [s]
-  double normal_filter = 0.2;      // EMA weight of a new contact-normal sample per tick [-]
+  // slip_relative: the speed is the contact's slide on the object instead, the gap between
+  // where the fingertip's material point at the contact went (joint angles) and where the
+  // object's went by the motion the other grip contacts fit (core/control/contact_slip.h): a
+  // tip rolling over a sphere moves its contact over the pad without sliding, and a pad sliding
+  // along a flat face or an edge keeps its contact where it is on the pad. Needs four grip
+  // contacts (fewer: no slip seen). With the grip solver and load_floor the floor is
+  // min_force max(s_i, ρ^e) (two reasons for the same floor). Measured in the Fig. 8 task with
+  // scenarios/sweeps/grip_solver_heavy.yaml's set: speed 0.0006-0.0008, max 1.3-1.5 keep the
+  // rounded box's F off the floor it slid at (grip error 0.213 -> 0.06) and 150-250 g in bounds;
+  // the sharp box stays out (/work/helpers/slip_findings.md).
+  bool slip_relative = false;
+  double normal_filter = 0.2;  // EMA weight of a new contact-normal sample per tick [-]
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
   // with normal directions: tilt them inside the assumed friction cone (force.mu_min /
@@ -371,6 +382,7 @@ class LocalManipulationController {
   Vec3 velocity_ = Vec3::Zero();
   // slip: the contact point in the tip link's frame last tick, its speed there (EMA), s_i
   std::array<Vec3, kNumFingers> tip_point_{};
+  std::array<Vec3, kNumFingers> slip_point_{};  // and in the palm frame
   std::array<bool, kNumFingers> tip_point_valid_{};
   std::array<double, kNumFingers> slip_speed_{}, slip_{};
   // tangential force loop: the servo targets sent last tick (q_s) and each finger's offset δ

@@ -222,6 +222,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     p.Visit("max", &l.max_slip, Range::Closed(1, 20));
     p.Visit("relax_time", &l.slip_relax_time, Range::Closed(0, 600));
     p.Visit("filter_time", &l.slip_filter_time, Range::Closed(0, 10));
+    p.Visit("relative", &l.slip_relative);
   });
   a.Visit("explore_force", &c->explore_force, Range::Closed(0, 10));
   a.Visit("explore_ramp", &c->explore_ramp, Range::Closed(0, 10));

@@ -2,7 +2,7 @@
 # task description, regrasp FSM. Build in the controller-only configuration (no MuJoCo).
 add_executable(controller_test
   hand_model_test.cc planners_test.cc estimator_test.cc moment_balance_test.cc grip_solver_test.cc ik_test.cc
-  servo_force_test.cc resultant_reach_test.cc finger_bound_test.cc
+  servo_force_test.cc resultant_reach_test.cc finger_bound_test.cc contact_slip_test.cc
   composite_test.cc primitives_test.cc task_test.cc)
 target_link_libraries(controller_test PRIVATE inhand_core GTest::gtest_main)
 gtest_discover_tests(controller_test PROPERTIES LABELS controller)

@@ -175,6 +175,58 @@ TEST_F(PrimitiveTest, AContactRunningOverTheFingertipRaisesItsSlipFactor) {
   EXPECT_LT(local.slip(kF), 1.2);
 }
 
+// relative slip (local_controller.h, slip_relative; contact_slip.h): four grip contacts on an
+// object the fingertips hold still. The contact point running over a fingertip that does not
+// move (what a tip rolling on the object shows) is no slide; the middle finger moving while the
+// other three hold the object where it is slides its pad over it: only its s_i rises (the
+// thumb's prediction from three fingers in one line is left out, contact_slip.h)
+TEST(RelativeSlip, AFingerMovingAgainstTheObjectTheOthersHoldSlidesARollDoesNot) {
+  JointVector q = testing::GraspPosture();
+  Vec3 centre = Vec3::Zero();
+  for (Finger f : kAllFingers) centre += Hand().TipPosition(f, HandModel::Slice(q, f)) / 4;
+  SensorFrame frame;
+  frame.q = q;
+  for (Finger f : kAllFingers) {
+    const Vec3 tip = Hand().TipPosition(f, HandModel::Slice(q, f));
+    TactileReading& tac = frame.tactile[Index(f)];
+    tac.in_contact = true;
+    tac.force = 1.0;
+    tac.point = tip + Hand().tip_radius(f) * (centre - tip).normalized();
+  }
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : kAllFingers) a[Index(f)].law = PrimitiveKind::kComposite;
+  LocalControllerConfig config;
+  config.slip_speed = 0.0006;
+  config.slip_relative = true;
+  LocalManipulationController local(Hand(), config);
+  local.Reset(frame);
+  const int M = Index(Finger::kMiddle);
+  const Vec3 start = frame.tactile[M].point;
+  double t = 0;
+  auto run = [&](double seconds, const Vec3& point_speed, double joint_speed) {
+    for (double end = t + seconds; t < end; t += 0.002) {
+      frame.t = t;
+      frame.tactile[M].point += point_speed * 0.002;
+      frame.q[M * kJointsPerFinger + 1] += joint_speed * 0.002;
+      local.Step(frame, ObjectTarget{}, a);
+    }
+  };
+  run(0.3, Vec3::Zero(), 0.0);
+  for (Finger f : kAllFingers) EXPECT_NEAR(local.slip(f), 1.0, 1e-9);
+  // 1 cm/s over the middle finger's pad, every fingertip still: a roll, not a slide
+  run(0.3, Vec3(0, 0.01, 0), 0.0);
+  EXPECT_GT((frame.tactile[M].point - start).norm(), 0.0025);
+  for (Finger f : kAllFingers) EXPECT_NEAR(local.slip(f), 1.0, 1e-9) << Index(f);
+  // the middle finger flexes at 0.1 rad/s, its contact point staying on the still object
+  frame.tactile[M].point = start;
+  run(0.01, Vec3::Zero(), 0.0);
+  run(0.3, Vec3::Zero(), 0.1);
+  EXPECT_GT(local.slip_speed(Finger::kMiddle), 0.002);
+  EXPECT_GT(local.slip(Finger::kMiddle), 1.5);
+  for (Finger f : {Finger::kThumb, Finger::kFore, Finger::kRing})
+    EXPECT_NEAR(local.slip(f), 1.0, 1e-9) << Index(f);
+}
+
 // thumb and middle finger pinching an object between their tips in the grasp posture, 1 N
 // each, held still (the object's pose: its centre, from vision)
 constexpr Finger kT = Finger::kThumb, kM = Finger::kMiddle;
