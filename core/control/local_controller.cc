@@ -35,6 +35,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   undelivered_ = bound_undelivered_ = Vec3::Zero();
   gripping_.fill(false);
   tip_point_valid_.fill(false);
+  kinematics_valid_ = false;
   slip_speed_.fill(0.0);
   slip_.fill(1.0);
   for (Finger f : kAllFingers) {
@@ -50,11 +51,23 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   }
 }
 
-void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
-  const double w = config_.normal_filter;
+void LocalManipulationController::UpdateKinematics(const JointVector& q) {
+  if (kinematics_valid_ && q == kinematics_q_) return;
   for (Finger f : kAllFingers) {
     const int i = Index(f);
-    tip_[i] = model_.TipPosition(f, HandModel::Slice(frame.q, f));
+    frames_[i] = model_.Frames(f, HandModel::Slice(q, f));
+    jacobian_[i] = model_.Jacobian(f, frames_[i]);
+  }
+  kinematics_q_ = q;
+  kinematics_valid_ = true;
+}
+
+void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
+  const double w = config_.normal_filter;
+  UpdateKinematics(frame.q);
+  for (Finger f : kAllFingers) {
+    const int i = Index(f);
+    tip_[i] = frames_[i][kJointsPerFinger].translation();
     const TactileReading& tac = frame.tactile[i];
     if (!tac.in_contact) continue;
     contact_[i] = tac.point;
@@ -85,7 +98,7 @@ void LocalManipulationController::UpdateSlip(const SensorFrame& frame, double dt
     // only a grip contact slips in the sense of G1 (an explorer slides on purpose)
     grip[i] = tac.in_contact && law_[i] == PrimitiveKind::kComposite;
     if (!grip[i]) continue;
-    tips[i] = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
+    tips[i] = frames_[i][kJointsPerFinger];
     if (!tip_point_valid_[i]) continue;
     contacts.use[i] = true;
     contacts.before[i] = slip_point_[i];
@@ -156,9 +169,9 @@ bool LocalManipulationController::UpdateEstimate(const SensorFrame& frame) {
   const PoseEstimatorConfig& e = estimator_.config();
   if (!e.tactile || !e.rolling) return estimator_.Update(frame.object, grip, points);
   // the fingertip frames (forward kinematics) only where the rolling fit reads them
+  UpdateKinematics(frame.q);
   PoseEstimator::Tips tips;
-  for (Finger f : kAllFingers)
-    tips[Index(f)] = model_.Frames(f, HandModel::Slice(frame.q, f))[kJointsPerFinger];
+  for (int i = 0; i < kNumFingers; ++i) tips[i] = frames_[i][kJointsPerFinger];
   return estimator_.Update(frame.object, grip, points, tips);
 }
 
@@ -353,10 +366,8 @@ void LocalManipulationController::UpdateLoadRatio(
   if (n >= 2 && capacity > 0) load_ratio_ = load_.norm() / capacity;
 }
 
-double LocalManipulationController::ServoStiffness(Finger f, const JointVector& q,
-                                                   const Vec3& u) const {
+double LocalManipulationController::ServoStiffness(const TipJacobian& J, const Vec3& u) const {
   if (config_.servo.kp <= 0 || u.isZero()) return 0.0;
-  const TipJacobian J = model_.Jacobian(f, HandModel::Slice(q, f));
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(J * J.transpose());
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return 0.0;
   const double compliance = u.dot(ldlt.solve(u));  // u^T (J J^T)^-1 u
@@ -394,17 +405,17 @@ LocalOutput LocalManipulationController::Step(
                  std::max(config_.max_resultant, config_.resultant_margin * load_.norm()));
     // load take-up: damping of the object's unexpected motion, taken over by the integral
     const Vec3 damping = -config_.resultant_d * velocity_;
+    const Vec3 step = config_.resultant_i * dt * e;
+    const Vec3 uptake =
+        config_.uptake_time > 0 ? Vec3((dt / config_.uptake_time) * damping) : Vec3::Zero();
+    resultant_integral_ += step;
+    resultant_integral_ += uptake;
     if (config_.finger_bound > 0 && config_.finger_bound_windup > 0 && !undelivered_.isZero()) {
       // anti-windup (finger_bound_windup): no further integration along what the last plan
       // could not deliver, and that part taken back out
-      Vec3 step = config_.resultant_i * dt * e;
-      if (config_.uptake_time > 0) step += (dt / config_.uptake_time) * damping;
       const Vec3 d = undelivered_.normalized();
-      step -= std::max(0.0, step.dot(d)) * d;
-      resultant_integral_ += step - std::min(1.0, dt / config_.finger_bound_windup) * undelivered_;
-    } else {
-      resultant_integral_ += config_.resultant_i * dt * e;
-      if (config_.uptake_time > 0) resultant_integral_ += (dt / config_.uptake_time) * damping;
+      resultant_integral_ -= std::max(0.0, (step + uptake).dot(d)) * d +
+                             std::min(1.0, dt / config_.finger_bound_windup) * undelivered_;
     }
     if (resultant_integral_.norm() > bound)
       resultant_integral_ *= bound / resultant_integral_.norm();
@@ -472,7 +483,7 @@ LocalOutput LocalManipulationController::Step(
       if (a.law == PrimitiveKind::kComposite || a.law == PrimitiveKind::kHybrid)
         composite_.StartForce(&s, tip_[i], u, f_des, f_meas,
                               a.law == PrimitiveKind::kHybrid && config_.servo_release
-                                  ? ServoStiffness(f, frame.q, u)
+                                  ? ServoStiffness(jacobian_[i], u)
                                   : 0.0);
       law_[i] = a.law;
     }
@@ -496,9 +507,7 @@ LocalOutput LocalManipulationController::Step(
         const Vec3 channel = tangential[i] ? normal_[i] : u;
         double compliance = 0.0;
         Vec3 push = Vec3::Zero();
-        const bool need_j = config_.servo_kp > 0 || config_.stiffness_push > 0 || tangential[i];
-        const TipJacobian J =
-            need_j ? model_.Jacobian(f, HandModel::Slice(frame.q, f)) : TipJacobian::Zero();
+        const TipJacobian& J = jacobian_[i];
         if (config_.servo_kp > 0 || config_.stiffness_push > 0) {
           const Vec3 cu = J * (J.transpose() * channel);  // kp x the tip compliance times u
           const double along = channel.dot(cu);

@@ -324,6 +324,10 @@ class LocalManipulationController {
   const HandModel& model() const { return model_; }
 
  private:
+  // the fingers' link frames and tip Jacobians at the sensed joint angles q: one forward
+  // kinematics pass per reading, shared by the estimator, the contacts, the slip detector and
+  // the force channel (UpdateEstimate and Step see the same frame)
+  void UpdateKinematics(const JointVector& q);
   void UpdateContacts(const SensorFrame& frame);
   void UpdateSlip(const SensorFrame& frame, double dt);
   void UpdateVelocity(const SensorFrame& frame,
@@ -334,8 +338,9 @@ class LocalManipulationController {
                         const ForcePlan& plan, const std::array<int, kNumFingers>& slot,
                         std::array<bool, kNumFingers>* active,
                         std::array<Vec3, kNumFingers>* error) const;
-  // the joint servo's tip stiffness along unit u, kp u^T (J J^T)^-1 u at q [N/m]; 0 unknown
-  double ServoStiffness(Finger f, const JointVector& q, const Vec3& u) const;
+  // the joint servo's tip stiffness along unit u, kp u^T (J J^T)^-1 u, J the tip Jacobian
+  // [N/m]; 0 unknown
+  double ServoStiffness(const TipJacobian& J, const Vec3& u) const;
   ForcePlan PlanForces(const SensorFrame& frame,
                        const std::array<FingerAssignment, kNumFingers>& assignment,
                        const Vec3& resultant, std::array<int, kNumFingers>* slot);
@@ -367,6 +372,11 @@ class LocalManipulationController {
   std::array<FingerLawState, kNumFingers> state_{};
   std::array<PrimitiveKind, kNumFingers> law_{};
   std::array<Vec3, kNumFingers> tip_{}, contact_{}, normal_{}, direction_{};
+  // UpdateKinematics: the sensed link frames and tip Jacobians, and the q they are for
+  std::array<HandModel::LinkFrames, kNumFingers> frames_{};
+  std::array<TipJacobian, kNumFingers> jacobian_{};
+  JointVector kinematics_q_ = JointVector::Zero();
+  bool kinematics_valid_ = false;
   std::array<double, kNumFingers> contact_time_{};
   std::array<double, kNumFingers> planned_force_{};  // last plan's magnitude per finger [N]
   Vec3 resultant_integral_ = Vec3::Zero();

@@ -154,6 +154,15 @@ TipJacobian HandModel::Jacobian(Finger f, const FingerJoints& q) const {
   return J;
 }
 
+TipJacobian HandModel::Jacobian(Finger f, const LinkFrames& frames) const {
+  const Chain& c = chains_[Index(f)];
+  const Vec3 p = frames[kJointsPerFinger].translation();
+  TipJacobian J;
+  for (int j = 0; j < kJointsPerFinger; ++j)
+    J.col(j) = (frames[j].linear() * c.joints[j].axis).cross(p - frames[j].translation());
+  return J;
+}
+
 FingerJoints HandModel::Effort(Finger f) const {
   FingerJoints v;
   for (int j = 0; j < kJointsPerFinger; ++j) v[j] = chains_[Index(f)].joints[j].effort;

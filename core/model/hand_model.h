@@ -47,6 +47,8 @@ class HandModel {
   Vec3 TipPosition(Finger f, const FingerJoints& q) const;
   // d TipPosition / dq, palm frame
   TipJacobian Jacobian(Finger f, const FingerJoints& q) const;
+  // the same from the frames Frames(f, q) gave (no second pass over the chain)
+  TipJacobian Jacobian(Finger f, const LinkFrames& frames) const;
   // both in one pass
   void TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p, TipJacobian* J) const;
   // d point / dq of a point fixed to the tip link, given where it is at q (palm frame): a

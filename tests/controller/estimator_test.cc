@@ -126,9 +126,11 @@ TEST(PoseEstimator, WithoutGripContactsItLowPassesVision) {
   c.position_time = 0.1;
   PoseEstimator est(c);
   const std::array<bool, kNumFingers> none{};
-  EXPECT_FALSE(est.Update(PoseEstimate{}, none, {}));
-  est.Update(PoseEstimate{true, 0.0, At(0, Vec3::Zero())}, none, {});
-  est.Update(PoseEstimate{true, 0.1, At(0, Vec3(0.01, 0, 0))}, none, {});
+  std::array<Vec3, kNumFingers> nowhere;
+  nowhere.fill(Vec3::Zero());
+  EXPECT_FALSE(est.Update(PoseEstimate{}, none, nowhere));
+  est.Update(PoseEstimate{true, 0.0, At(0, Vec3::Zero())}, none, nowhere);
+  est.Update(PoseEstimate{true, 0.1, At(0, Vec3(0.01, 0, 0))}, none, nowhere);
   EXPECT_NEAR(est.pose().translation().x(), 0.01 * (1 - std::exp(-1.0)), 1e-12);
 }
 

@@ -90,10 +90,18 @@ TEST(Metrics, FinishedTasksAreOk) {
   EXPECT_EQ(m.outcome().time, -1.0);
   // flags are booleans and "no value" is null, not 1.0 and -1.0
   for (const auto& [k, v] : values) {
-    if (k == "released") EXPECT_EQ(std::get<bool>(v), true);
-    if (k == "dropped") EXPECT_EQ(std::get<bool>(v), false);
-    if (k == "drop_time_s") EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(v));
-    if (k == "outcome.time_s") EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(v));
+    if (k == "released") {
+      EXPECT_EQ(std::get<bool>(v), true);
+    }
+    if (k == "dropped") {
+      EXPECT_EQ(std::get<bool>(v), false);
+    }
+    if (k == "drop_time_s") {
+      EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(v));
+    }
+    if (k == "outcome.time_s") {
+      EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(v));
+    }
   }
   // times are whole timesteps: 0.5 exactly, not 0.50000000000000033
   EXPECT_EQ(MetricNumber(values, "release_time_s"), 0.5);
@@ -283,8 +291,9 @@ TEST(Metrics, NoCommandedRotationGivesNullAxisMetrics) {
   MetricsAccumulator m(kColumns);
   Feed(&m, 2.0, 0.002, [](double t, auto* v) { (*v)["task/motion_active"] = t > 1.0; });
   for (const auto& [k, val] : m.Values())
-    if (k == "rotation.about_axis_rad" || k == "rotation.commanded_axis.x")
+    if (k == "rotation.about_axis_rad" || k == "rotation.commanded_axis.x") {
       EXPECT_TRUE(std::holds_alternative<std::nullptr_t>(val)) << k;
+    }
 }
 
 }  // namespace

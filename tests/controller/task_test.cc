@@ -186,8 +186,12 @@ TEST(RegraspPlanner, ExplorerOfEachState) {
   EXPECT_EQ(ExplorerOf(RegraspState::kS4), Index(Finger::kFore));
   EXPECT_EQ(ExplorerOf(RegraspState::kS5), Index(Finger::kThumb));
   for (const RegraspAction& a : RegraspActions()) {
-    if (a.kind == ActionKind::kExplore) EXPECT_EQ(a.explorer, ExplorerOf(a.output)) << a.name;
-    if (a.kind == ActionKind::kGrip) EXPECT_EQ(a.explorer, ExplorerOf(a.entry)) << a.name;
+    if (a.kind == ActionKind::kExplore) {
+      EXPECT_EQ(a.explorer, ExplorerOf(a.output)) << a.name;
+    }
+    if (a.kind == ActionKind::kGrip) {
+      EXPECT_EQ(a.explorer, ExplorerOf(a.entry)) << a.name;
+    }
   }
 }
 

@@ -180,7 +180,7 @@ TEST(Figures, Fig8aUnwrapsTheActualRotationPastHalfATurn) {
   const std::vector<double>& actual = series[1].y;
   for (int i = 0; i < n; ++i) ASSERT_NEAR(actual[i], des[i], 1e-6) << i;  // rad, the paper's unit
   // degrees on request
-  const FigureSet deg = BuildPaperFigures(tr, {.degrees = true});
+  const FigureSet deg = BuildPaperFigures(tr, {.title_suffix = {}, .degrees = true});
   EXPECT_NEAR(deg.figures[0].figure.axes[0].series[1].y.back(), des.back() * 180.0 / M_PI, 1e-6);
   EXPECT_NE(deg.figures[0].figure.axes[0].ylabel.find("deg"), std::string::npos);
 }
@@ -299,9 +299,11 @@ TEST(Figures, ForceAxesShowTheExploreLevelAndTitlesNameTheScenario) {
   const FigureSet set = BuildPaperFigures(SyntheticTrace(), {.title_suffix = "demo"});
   for (const auto& nf : set.figures) {
     EXPECT_NE(nf.figure.title.find(" — demo"), std::string::npos) << nf.figure.title;
-    if (nf.name == "fig10_role_switching" || nf.name == "fig9_exploration_force")
-      for (const auto& ax : nf.figure.axes)
+    if (nf.name == "fig10_role_switching" || nf.name == "fig9_exploration_force") {
+      for (const auto& ax : nf.figure.axes) {
         EXPECT_EQ(ax.extra_yticks, std::vector<double>{kExploreForceTick}) << nf.name;
+      }
+    }
   }
 }
 
@@ -386,7 +388,8 @@ TEST(Figures, PlottedLineIsInThePng) {
   EXPECT_GT(CountPixels(png, blue), 900);
 
   // in the paper figure, the blue "true" force of every finger shows
-  WritePaperFigures(SyntheticTrace(), dir.string(), {.png = true, .svg = false, .pdf = false});
+  WritePaperFigures(SyntheticTrace(), dir.string(),
+                    {.png = true, .svg = false, .pdf = false, .png_scale = 2.0, .title_suffix = {}});
   EXPECT_GT(CountPixels((dir / "fig10_role_switching.png").string(), blue), 4000);
 }
 

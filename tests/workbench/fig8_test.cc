@@ -69,7 +69,9 @@ TEST_P(LocalManipulation, MeetsTheNoiseFreeTargets) {
   EXPECT_LE(testing::Metric(r, "orientation.final_error_rad"), 0.01);
   // translations: the true position follows the desired one (the rotations report their drift
   // in metrics.json without a target: the cylinder's is 1.7 mm)
-  if (GetParam() == "local_translate") EXPECT_LE(testing::Metric(r, "position.rms_drift_m"), 0.001);
+  if (GetParam() == "local_translate") {
+    EXPECT_LE(testing::Metric(r, "position.rms_drift_m"), 0.001);
+  }
   for (const char* f : {"T", "F", "M", "R"})
     EXPECT_LE(testing::Metric(r, std::string("fingers.") + f + ".grip_force_rms_error_rel"), 0.2)
         << f;

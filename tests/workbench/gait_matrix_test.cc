@@ -10,7 +10,7 @@
 // contact force), is its own test, DISABLED_ExplorersKeepTheirContact: it is blocked by MuJoCo
 // 2.2's convex contact model, which lifts a sliding 0.1 N tip off the surface with no
 // controller at all (ContactSlide in contact_slide_test.cc, docs/gaits.md). Run it with
-//   build/default/tests/workbench/gait_matrix_test --gtest_also_run_disabled_tests \
+//   build/default/tests/workbench/gait_matrix_test --gtest_also_run_disabled_tests
 //       --gtest_filter='*Explorers*'
 #include <gtest/gtest.h>
 

@@ -106,8 +106,11 @@ TEST(Scene, ContactConstantsComeFromTheScenario) {
     EXPECT_DOUBLE_EQ(m->geom_friction[3 * g], pad ? 0.7 : 0.4) << name;
     // the pads' torsional coefficient scales with their contact's sliding µ (a contact patch):
     // the larger of the pad's 0.7 and the object's 0.5
-    if (pad) EXPECT_DOUBLE_EQ(m->geom_friction[3 * g + 1], 0.002 * 0.7) << name;
-    if (!pad) EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * g], 0.005) << name;
+    if (pad) {
+      EXPECT_DOUBLE_EQ(m->geom_friction[3 * g + 1], 0.002 * 0.7) << name;
+    } else {
+      EXPECT_DOUBLE_EQ(m->geom_solref[mjNREF * g], 0.005) << name;
+    }
     ++(pad ? pads : links);
   }
   EXPECT_EQ(pads, kNumFingers);
