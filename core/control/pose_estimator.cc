@@ -24,6 +24,9 @@ void PoseEstimator::Reset() {
   innovation_.setZero();
   position_noise_.setZero();
   anchored_.fill(false);
+  carry_gain_.setZero();
+  frame_rotation_.setIdentity();
+  carry_valid_ = false;
 }
 
 Vec3 PoseEstimator::Carried(int i, const std::array<Vec3, kNumFingers>& points,
@@ -97,6 +100,64 @@ void PoseEstimator::CorrectOrientation(const PoseEstimate& vision, const Vec3& s
         Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
 }
 
+void PoseEstimator::CorrectCarried(const PoseEstimate& vision, const Vec3& sigma, double dt) {
+  const double s0 = config_.carry_bias;
+  if (!carry_valid_) {
+    carry_valid_ = true;
+    carry_gain_.setZero();
+    for (int k = 0; k < 3; ++k) {
+      carry_cov_[k] = Eigen::Matrix4d::Identity() * (s0 * s0);
+      carry_cov_[k](0, 0) = variance_[k];
+    }
+    frame_rotation_ = pose_.linear();
+  }
+  // the rotation the contacts carried since the last frame, turned by the share they miss
+  const Vec3 dc = RotationVector(pose_.linear() * frame_rotation_.transpose());
+  const Vec3 missed = carry_gain_ * dc;
+  if (missed.norm() > 0) pose_.linear() = RotationFromVector(missed) * pose_.linear();
+  const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
+  const Vec3 e = err.angle() * err.axis();
+  const double d2 = config_.orientation_drift * config_.orientation_drift;
+  const double k2 = config_.carry_drift * config_.carry_drift;
+  const double b = config_.innovation_time > 0 ? std::min(1.0, dt / config_.innovation_time) : 0;
+  const double c2 = config_.innovation_bound * config_.innovation_bound;
+  const double limit = config_.carry_bias_limit;
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F.block<1, 3>(0, 1) = dc.transpose();
+  Vec3 step;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Matrix4d P = F * carry_cov_[k] * F.transpose();
+    P(0, 0) += d2 * dt + k2 * dc.squaredNorm();
+    const double s2 = sigma[k] * sigma[k];
+    if (b > 0) {
+      innovation_[k] += b * (e[k] - innovation_[k]);
+      P(0, 0) +=
+          std::max(0.0, innovation_[k] * innovation_[k] - c2 * b / (2 - b) * (P(0, 0) + s2));
+    }
+    const double S = P(0, 0) + s2;
+    if (S <= 0) {  // exact vision on this axis: take it, G unchanged
+      step[k] = e[k];
+      carry_cov_[k] = P;
+      carry_cov_[k].row(0).setZero();
+      carry_cov_[k].col(0).setZero();
+      variance_[k] = 0;
+      continue;
+    }
+    const Eigen::Vector4d K = P.col(0) / S;
+    const Eigen::Vector4d x = K * e[k];
+    P -= K * P.row(0);
+    carry_cov_[k] = 0.5 * (P + P.transpose());
+    variance_[k] = carry_cov_[k](0, 0);
+    step[k] = x[0];
+    for (int j = 0; j < 3; ++j)
+      carry_gain_(k, j) = std::clamp(carry_gain_(k, j) + x[1 + j], -limit, limit);
+  }
+  if (step.norm() > 0)
+    pose_.linear() =
+        Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
+  frame_rotation_ = pose_.linear();
+}
+
 bool PoseEstimator::Update(const PoseEstimate& vision, const std::array<bool, kNumFingers>& grip,
                            const std::array<Vec3, kNumFingers>& points) {
   return Step(vision, grip, points, nullptr);
@@ -144,6 +205,8 @@ bool PoseEstimator::Step(const PoseEstimate& vision, const std::array<bool, kNum
                            .slerp(Gain(dt, config_.orientation_time), Quat(vision.pose.linear()))
                            .normalized();
         pose_.linear() = q.toRotationMatrix();
+      } else if (config_.carry_bias > 0) {
+        CorrectCarried(vision, sigma, dt);
       } else {
         CorrectOrientation(vision, sigma, dt);
       }

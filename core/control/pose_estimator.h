@@ -35,6 +35,29 @@
 // vision (σ = 0) keeps the τ pull alone, as without a noise model. With fewer than two anchored
 // contacts (before the grasp) or with `tactile` off the estimate is that filtered vision alone.
 //
+// Carry bias (`carry_bias`, off at 0). What the contacts miss of a rotation is mostly not a
+// random walk but a share of what they carry: measured in the Fig. 8 grasp (0.2 rad about x and
+// back; the contacts alone, exact vision weighed as 1 rad), the object spins about the grasp axis
+// (palm z) by ~0.3 rad per rad it turns about x, a spin about T's and M's normals that leaves
+// their contact points where they are (F and R slide), and the rolling fit carries ~1.1 of the
+// turn about x; with vision weighed at 0.05 rad that share is most of the task's error (0.020-0.023
+// rad RMS with exact vision, 0.021-0.030 with 0.05 rad noise). The model: over a vision
+// interval the object turns by (I + G) Δc, Δc the rotation the contacts carried since the last
+// frame, G an unknown 3x3 matrix (how the pads slide and roll: the grasp's and the object's,
+// no model of either; taken as constant while the grasp holds, learned each run). G joins the filter's state: per palm axis k the state is (e_k, G_k), e_k the
+// orientation error and G_k row k of G; between frames e_k += G_k·Δc + w, w of variance
+// d² Δt + (κ |Δc|)² (`carry_drift` κ: what the linear model misses grows with what the contacts
+// carry, not with time; still contacts are exact, so d can be small), G_k's prior standard
+// deviation s_G per entry, each entry bounded by `carry_bias_limit`. At a frame the estimate is
+// first turned by Ĝ Δc (the share learned so far), then the innovation corrects e_k and G_k by
+// the gains of that 4-state filter (the innovation's mean adds to e_k's variance as above). G is
+// learned where the contacts carry a rotation and is unobservable along axes they do not turn
+// about (it keeps its prior there, and multiplies a small Δc). Measured (Fig. 8 task, the
+// default local controller, 0.5 cm + 0.05 rad seeds 1-8, with `orientation_drift` 0.002 and
+// `innovation_bound` 3 beside s_G 0.2, κ 0.05): RMS 0.021-0.030 -> 0.013-0.025, mean 0.0245 ->
+// 0.0208; exact vision: Ĝ stays zero. Exact vision (σ = 0) is taken at
+// once as before; off (s_G = 0): the scalar filter above.
+//
 // inputs: vision PoseEstimate (stamped), grip contact points and fingertip frames (palm frame)
 // by finger. outputs: the pose estimate (palm frame). No object geometry, mass or friction.
 #pragma once
@@ -61,6 +84,11 @@ struct PoseEstimatorConfig {
   double innovation_bound = 2.0;    // c: standard deviations of that mean the model explains
   // σ_k the vision orientation is weighed with [rad] per palm axis; < 0: as vision states it
   Vec3 orientation_sigma = Vec3::Constant(-1.0);
+  // the carry bias (see above): s_G, the prior standard deviation of each entry of G [rad/rad];
+  // 0: off
+  double carry_bias = 0.0;
+  double carry_bias_limit = 1.0;  // |G_kj| at most [rad/rad]
+  double carry_drift = 0.0;       // κ: e's random walk per rad carried [rad/rad]
 };
 
 class PoseEstimator {
@@ -89,6 +117,8 @@ class PoseEstimator {
   // the stated σ_k through the pull of each frame, g = 1 - exp(-Δt/τ), stationary
   // σ_k sqrt(g / (2 - g)) (an EMA of white noise); zero while vision states no accuracy
   const Vec3& position_noise() const { return position_noise_; }
+  // Ĝ of the carry bias (zero while it is off or nothing was learned)
+  const Eigen::Matrix3d& carry_gain() const { return carry_gain_; }
   const PoseEstimatorConfig& config() const { return config_; }
 
  private:
@@ -104,6 +134,8 @@ class PoseEstimator {
   void Anchor(int i, const Vec3& point, const Tips* tips);
   // the Kalman step of the orientation towards a noisy vision frame Δt after the last
   void CorrectOrientation(const PoseEstimate& vision, const Vec3& sigma, double dt);
+  // the same with the carry bias in the state (carry_bias > 0)
+  void CorrectCarried(const PoseEstimate& vision, const Vec3& sigma, double dt);
 
   PoseEstimatorConfig config_;
   Pose pose_ = Pose::Identity();
@@ -116,6 +148,12 @@ class PoseEstimator {
   std::array<Vec3, kNumFingers> anchor_{};      // contact points in the object frame
   std::array<Vec3, kNumFingers> tip_anchor_{};  // and in their fingertip's frame
   std::array<bool, kNumFingers> anchored_{};
+  // carry bias: Ĝ, the covariance of (e_k, G_k) per palm axis, the orientation after the last
+  // frame's correction (Δc is measured from it)
+  Eigen::Matrix3d carry_gain_ = Eigen::Matrix3d::Zero();
+  std::array<Eigen::Matrix4d, 3> carry_cov_{};
+  Eigen::Matrix3d frame_rotation_ = Eigen::Matrix3d::Identity();
+  bool carry_valid_ = false;
 };
 
 }  // namespace inhand

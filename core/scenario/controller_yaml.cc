@@ -245,6 +245,9 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
     e.VisitPerAxis("orientation_sigma", &l.estimator.orientation_sigma, Range::Closed(-1, 1));
     e.Visit("min_translation_contacts", &l.estimator.min_translation_contacts, Range::Closed(1, 4));
     e.Visit("min_rotation_contacts", &l.estimator.min_rotation_contacts, Range::Closed(2, 4));
+    e.Visit("carry_bias", &l.estimator.carry_bias, Range::Closed(0, 10));
+    e.Visit("carry_bias_limit", &l.estimator.carry_bias_limit, Range::Closed(0, 10));
+    e.Visit("carry_drift", &l.estimator.carry_drift, Range::Closed(0, 100));
   });
   a.Visit("auto_replan", &c->auto_replan);
   a.Visit("replan_delay", &c->replan_delay, Range::Closed(0, 10));

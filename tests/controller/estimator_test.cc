@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -237,6 +238,83 @@ TEST(PoseEstimator, VisionTakesOverWhereTheContactsMissPartOfTheRotation) {
   }
   // exact vision (σ 0) is taken as it is
   EXPECT_LT(OrientationRms(c, 0.0, 0.1, 0.7, 1), 1e-9 + 0.03 / 30);
+}
+
+// the Fig. 8 motion (0 -> 0.2 -> 0 rad about x, min-jerk, 2 s each way, then 1 s still) of an
+// object that also spins about z by `spin` rad per rad about x, which the contacts do not show
+// (they carry the turn about x only); the RMS orientation error of the estimate over the motion
+double SpinRms(const PoseEstimatorConfig& c, double sigma, double spin, unsigned seed,
+               Eigen::Matrix3d* gain = nullptr) {
+  PoseEstimator est(c);
+  NoisyVision vision(sigma, seed);
+  const Vec3 c0(0.085, 0, 0.055);
+  auto angle = [](double t) {
+    const double s = std::clamp(t < 2 ? t / 2 : (4 - t) / 2, 0.0, 1.0);
+    return 0.2 * s * s * s * (10 - 15 * s + 6 * s * s);
+  };
+  double sq = 0;
+  int count = 0;
+  for (int k = -500 * 2; k < 500 * 5; ++k) {  // 2 s held still first
+    const double a = k < 0 ? 0.0 : angle(k / 500.0);
+    Pose truth = At(a, c0);
+    truth.linear() = Eigen::AngleAxisd(spin * a, Vec3::UnitZ()).toRotationMatrix() * truth.linear();
+    est.Update(vision.At(k + 500 * 2, truth), kAllGrip, Points(At(a, c0)));
+    if (k >= 0) {
+      sq += std::pow(Angle(est.pose(), truth), 2);
+      ++count;
+    }
+  }
+  if (gain) *gain = est.carry_gain();
+  return std::sqrt(sq / count);
+}
+
+TEST(PoseEstimator, TheCarryBiasLearnsTheShareOfARotationTheContactsMiss) {
+  // 0.3 rad about z per rad about x that no contact shows (the Fig. 8 grasp's spin about its
+  // axis): the scalar filter lags it by what the random walk allows; the carry bias learns G_zx
+  // from the innovations and turns the estimate by it as the contacts carry the turn
+  const PoseEstimatorConfig off;
+  PoseEstimatorConfig on = off;
+  on.carry_bias = 0.3;
+  on.carry_drift = 0.1;
+  on.orientation_drift = 0.002;
+  on.innovation_bound = 3.0;
+  double sum_on = 0, sum_off = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    Eigen::Matrix3d g;
+    const double rms = SpinRms(on, 0.05, 0.3, seed, &g);
+    const double rms_off = SpinRms(off, 0.05, 0.3, seed);
+    sum_on += rms;
+    sum_off += rms_off;
+    EXPECT_GT(g(2, 0), 0.1) << seed;  // learned towards the true 0.3
+    EXPECT_LT(g(2, 0), 0.5) << seed;
+  }
+  // measured: 0.011-0.019 against 0.015-0.026 (mean 0.75 of it), G_zx 0.18-0.39
+  EXPECT_LT(sum_on, 0.8 * sum_off);
+  // and with vision that is exact but weighed as 0.05 rad, G comes out as it is
+  on.orientation_sigma = Vec3::Constant(0.05);
+  Eigen::Matrix3d g;
+  SpinRms(on, 0.0, 0.3, 1, &g);
+  EXPECT_NEAR(g(2, 0), 0.3, 0.08);
+  EXPECT_NEAR(g(0, 0), 0.0, 0.05);
+}
+
+TEST(PoseEstimator, TheCarryBiasIsOffByDefaultAndLeavesExactVisionAsItIs) {
+  EXPECT_EQ(PoseEstimatorConfig{}.carry_bias, 0.0);
+  PoseEstimatorConfig on;
+  on.carry_bias = 0.3;
+  on.carry_drift = 0.1;
+  // exact vision is taken at once either way: the same estimate, tick by tick
+  PoseEstimator a(PoseEstimatorConfig{}), b(on);
+  NoisyVision vision(0.0, 1);
+  const Vec3 c0(0.085, 0, 0.055);
+  for (int k = 0; k < 1000; ++k) {
+    const Pose truth = At(0.0004 * k, c0);
+    const PoseEstimate& v = vision.At(k, truth);
+    a.Update(v, kAllGrip, Points(At(0.0003 * k, c0)));
+    b.Update(v, kAllGrip, Points(At(0.0003 * k, c0)));
+    ASSERT_LT(Angle(a.pose(), b.pose()), 1e-12) << k;
+  }
+  EXPECT_TRUE(b.carry_gain().isZero());
 }
 
 TEST(PoseEstimator, TheAssumedNoiseIsSetPerAxis) {
