@@ -4,8 +4,12 @@
 
 namespace inhand {
 
+Vec3 FingerIk::DistalJoint(Finger f, const FingerJoints& q) const {
+  return model_->Frames(f, q)[kJointsPerFinger - 1].translation();
+}
+
 IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
-                         const FingerJoints& posture) const {
+                         const FingerJoints& posture, const Vec3* link_target) const {
   const FingerJoints lo = model_->Lower(f), hi = model_->Upper(f);
   const FingerJoints start = seed.cwiseMax(lo).cwiseMin(hi);
   FingerJoints q = start;
@@ -27,7 +31,19 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
       const Eigen::Matrix<double, kJointsPerFinger, 3> Jp =
           Ja.transpose() * A.ldlt().solve(Eigen::Matrix3d::Identity());
       const Eigen::Matrix4d N = Eigen::Matrix4d::Identity() - Jp * Ja;
-      dq = Jp * e + N * (active.asDiagonal() * (config_.null_gain * (posture - q)));
+      if (link_target != nullptr) {
+        // the distal joint's error left after the tip's step, by the null-space motion that
+        // moves it (damped least squares on Jd N)
+        const Vec3 d = DistalJoint(f, q);
+        const TipJacobian Jd = model_->PointJacobian(f, q, d);
+        const Eigen::Matrix4d NA = N * active.asDiagonal();
+        const TipJacobian JdN = Jd * NA;
+        const Vec3 ed = *link_target - d - Jd * (Jp * e);
+        const Eigen::Matrix3d B = JdN * JdN.transpose() + lambda2 * Eigen::Matrix3d::Identity();
+        dq = Jp * e + NA * (JdN.transpose() * B.ldlt().solve(ed));
+      } else {
+        dq = Jp * e + N * (active.asDiagonal() * (config_.null_gain * (posture - q)));
+      }
       bool changed = false;
       for (int j = 0; j < kJointsPerFinger; ++j) {
         const bool blocked = (q[j] <= lo[j] && dq[j] < 0) || (q[j] >= hi[j] && dq[j] > 0);

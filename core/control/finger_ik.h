@@ -30,8 +30,14 @@ class FingerIk {
   FingerIk(const HandModel& model, const IkConfig& config) : model_(&model), config_(config) {}
 
   // @pre seed within limits (it is clamped otherwise)
+  // With `link_target` the null space serves the distal joint instead of the posture: the
+  // point where the last link is hinged (the origin of link kJointsPerFinger - 1, a point
+  // fixed to the tip link) goes as near it as the tip target leaves it (task priority: the
+  // tip first), so the finger's one redundant degree of freedom places its last link
   IkResult Solve(Finger f, const Vec3& target, const FingerJoints& seed,
-                 const FingerJoints& posture) const;
+                 const FingerJoints& posture, const Vec3* link_target = nullptr) const;
+  // the distal joint's position (the last link's origin), palm frame
+  Vec3 DistalJoint(Finger f, const FingerJoints& q) const;
   // one damped-least-squares step: the joint motion that moves the tip by `dx` to first order
   // at posture q, J^T (J J^T + damping^2 I)^-1 dx; no limits, no null-space pull
   FingerJoints DlsStep(Finger f, const FingerJoints& q, const Vec3& dx) const;

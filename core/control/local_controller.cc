@@ -498,7 +498,9 @@ LocalOutput LocalManipulationController::Step(
       case PrimitiveKind::kComposite: {
         Vec3 dp_ff = Vec3::Zero(), dp_fb = Vec3::Zero();
         if (object.active && a.manipulating) {
-          const Vec3 p = tac.in_contact ? tac.point : tip_[i];
+          // the moved point: the contact, or towards the tip centre (rolling_motion)
+          Vec3 p = tac.in_contact ? tac.point : tip_[i];
+          if (config_.rolling_motion > 0) p += config_.rolling_motion * (tip_[i] - p);
           dp_ff = PositionPlanner::Displacement(object.estimate, m_ff, p);
           dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
@@ -548,8 +550,17 @@ LocalOutput LocalManipulationController::Step(
     tip_last_[i] = tip_[i];
 
     if (a.law != PrimitiveKind::kNone) {
-      const IkResult r =
-          ik_.Solve(f, s.x_cmd, HandModel::Slice(q_des_, f), HandModel::Slice(posture_, f));
+      // link_motion: the distal joint of the last command moved with the object like the contact
+      const bool link = config_.link_motion && a.law == PrimitiveKind::kComposite &&
+                        object.active && a.manipulating;
+      Vec3 link_target = Vec3::Zero();
+      if (link) {
+        const Vec3 d = ik_.DistalJoint(f, HandModel::Slice(q_des_, f));
+        link_target = d + PositionPlanner::Displacement(object.estimate, m_ff, d) +
+                      PositionPlanner::Displacement(object.estimate, m_fb, d);
+      }
+      const IkResult r = ik_.Solve(f, s.x_cmd, HandModel::Slice(q_des_, f),
+                                   HandModel::Slice(posture_, f), link ? &link_target : nullptr);
       HandModel::Place(f, r.q, &q_des_);
       fo.ik_residual = r.residual;
     }

@@ -153,6 +153,31 @@ struct LocalControllerConfig {
   // (the same depth along u); s = 1 gives a force along u for that stiffness model, s the share
   // applied (the IK's damping and null-space pull make the real stiffness differ); 0: off.
   double stiffness_push = 0.0;  // [-]
+  // Rolling-aware contact motion. Eq. (2) moves the contact point p as a material point of the
+  // object and the tip centre c by the same displacement, so c - p stays fixed in the palm
+  // frame while the object turns by R: on a face the tip rolls, the contact runs over the face
+  // by about r θ (r the tip radius); on an edge the contact stays and the tip pivots about it,
+  // its normal turning by θ against the object. With k = rolling_motion the planner moves the
+  // point p + k (c - p) instead of p: at k = 1 the tip centre moves as a material point of the
+  // object, c' = p' - r R n (n the sensed normal, tip -> contact), so on a face the contact
+  // keeps its place on the object (at an edge that asks the pad to slide round it; measured on
+  // the Fig. 8 box, F on the +y top edge, it does not: the tip still pivots). Hand knowledge
+  // only (the tip centre from the joint angles); no object geometry. k = 1 is the law, 0: off
+  // (the paper's eq. (2) on the contact point).
+  double rolling_motion = 0.0;  // k [-]
+  // The finger's redundant degree of freedom moves with the object too. The IK places the tip
+  // centre and pulls the one joint left over towards the grasp posture, so as the object turns
+  // the last link pitches against it (measured on the Fig. 8 box: F's distal link lies along the
+  // top edge F holds, 2.1 mm above it; the edge lifts F's tip 3.6 mm at 0.15 rad while the
+  // distal joint stays, and the link touches the box at 0.146 rad). With link_motion, while a
+  // grip finger manipulates, the IK's null space moves the distal joint (the last link's hinge,
+  // hand knowledge: forward kinematics) as a material point of the object, by the same eq. (2)
+  // motion as its contact, from where the last command put it: the last link keeps its place
+  // against the object as far as the tip target and the finger's reach let it. On the box the
+  // near-stretched F (PIP ~straight) cannot lift its distal joint with the edge: with
+  // rolling_motion 1 the link's touch comes at the rotation's turning point instead of mid-way
+  // (a margin, not a cure). Off: the posture pull.
+  bool link_motion = false;
   // The grip by friction feasibility (core/control/grip_solver.h): each grip contact's full
   // force vector from the LP (S1)-(S5) on the sensed normals, the resultant R above and the
   // load's moment (ô - c) x R about the contacts' centroid (ô the object centre estimate: the

@@ -44,6 +44,43 @@ TEST(FingerIk, ReachesReachableTargets) {
   EXPECT_GE(solved, total * 97 / 100) << solved << " of " << total;
 }
 
+// link_target (FingerIk::Solve): the null space places the distal joint; the tip target keeps
+// priority. A posture q_goal near the seed q0 gives a tip and a distal-joint target the finger
+// reaches together: with the link target the IK finds both, with the posture pull (towards
+// q0) the tip only, its distal joint never nearer
+TEST(FingerIk, ALinkTargetPlacesTheDistalJointTheTipKeepsPriority) {
+  IkConfig c;
+  c.max_iterations = 60;
+  c.max_joint_step = 10.0;
+  c.tolerance = 1e-9;
+  const FingerIk ik(Hand(), c);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n(0, 0.1);
+  int placed = 0, total = 0;
+  for (Finger f : kAllFingers) {
+    const FingerJoints lo = Hand().Lower(f), hi = Hand().Upper(f);
+    for (int trial = 0; trial < 40; ++trial) {
+      const FingerJoints q0 = RandomWithin(&rng, 0.6 * lo, 0.6 * hi);
+      FingerJoints q_goal = q0;
+      for (int j = 0; j < kJointsPerFinger; ++j) q_goal[j] += n(rng) * 0.3;
+      q_goal = q_goal.cwiseMax(0.6 * lo).cwiseMin(0.6 * hi);
+      const Vec3 tip = Hand().TipPosition(f, q_goal);
+      const Vec3 link = ik.DistalJoint(f, q_goal);
+      const IkResult with = ik.Solve(f, tip, q0, q0, &link);
+      const IkResult without = ik.Solve(f, tip, q0, q0);
+      ++total;
+      // the tip first, either way
+      EXPECT_LT(with.residual, 1e-4) << Letter(f) << " " << trial;
+      const double d_with = (ik.DistalJoint(f, with.q) - link).norm();
+      const double d_without = (ik.DistalJoint(f, without.q) - link).norm();
+      EXPECT_LE(d_with, d_without + 1e-6) << Letter(f) << " " << trial;
+      if (with.residual < 1e-4 && d_with < 1e-4) ++placed;
+    }
+  }
+  // the target pair comes from one posture: nearly always both are met
+  EXPECT_GE(placed, total * 9 / 10) << placed << " of " << total;
+}
+
 TEST(FingerIk, NeverLeavesJointLimits) {
   const FingerIk ik(Hand(), IkConfig{});
   std::mt19937 rng(5);

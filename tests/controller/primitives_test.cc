@@ -379,6 +379,59 @@ TEST(NoiseDeadband, AnErrorWithinTheVisionNoiseMovesTheContactsLessASagAsBefore)
   EXPECT_EQ(command(1.5, 0.03, 0.0005, 0.0), command(0.0, 0.03, 0.0005, 0.0));
 }
 
+// rolling_motion (local_controller.h): an object rotation moves the contact point as a material
+// point (eq. 2); with k = 1 the tip centre moves as one instead, so the moved tip keeps its
+// place against the moved contact (c' - p' = R (c - p): the normal turns with the object and
+// the contact keeps its place on it), while k = 0 keeps c - p fixed in the palm frame (the
+// tip rolls); a pure translation moves both alike
+TEST(RollingMotion, TheTipCentreMovesWithTheObjectAndTheNormalTurnsWithIt) {
+  const Finger fingers[2] = {kT, kM};
+  SensorFrame frame = PinchFrame();
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) {
+    a[Index(f)].law = PrimitiveKind::kComposite;
+    a[Index(f)].manipulating = true;
+  }
+  const Vec3 c = Hand().TipPosition(kT, HandModel::Slice(frame.q, kT));
+  const Vec3 p = frame.tactile[Index(kT)].point;
+  const Vec3 across = (p - c).unitOrthogonal();
+  // the thumb's command after one tick of the object moving by (rotation, translation)
+  auto command = [&](double k, const Vec3& rotation, const Vec3& translation) {
+    LocalControllerConfig config;
+    config.normal_directions = true;
+    config.rolling_motion = k;
+    config.position.rotation_gain = config.position.translation_gain = 0.0;
+    LocalManipulationController local(Hand(), config);
+    local.Reset(frame);
+    ObjectTarget object;
+    object.active = true;
+    object.estimate = object.previous = frame.object.pose;
+    object.target = ObjectMotionProfile::Apply(frame.object.pose, rotation, translation);
+    return local.Step(frame, object, a).finger[Index(kT)].x_cmd;
+  };
+  const Vec3 still = command(0.0, Vec3::Zero(), Vec3::Zero());
+  ASSERT_EQ(command(1.0, Vec3::Zero(), Vec3::Zero()), still);
+  const double theta = 0.003;  // within max_step_rotation: one tick does it all
+  const Eigen::Matrix3d R = RotationFromVector(theta * across);
+  const Vec3 o = frame.object.pose.translation();
+  const Vec3 p_moved = o + R * (p - o);
+  // k = 0: the tip centre moves by the contact's displacement, c - p stays in the palm frame
+  const Vec3 paper = command(0.0, theta * across, Vec3::Zero()) - still;
+  EXPECT_LT((c + paper - p_moved - (c - p)).norm(), 1e-12);
+  // k = 1: it moves as a material point, c' - p' = R (c - p)
+  const Vec3 rolling = command(1.0, theta * across, Vec3::Zero()) - still;
+  EXPECT_LT((c + rolling - p_moved - R * (c - p)).norm(), 1e-12);
+  // the two differ by (R - I)(c - p): about r θ (12 mm x 3 mrad = 36 µm), across the normal
+  const Vec3 d = rolling - paper;
+  EXPECT_NEAR(d.norm(), Hand().tip_radius(kT) * theta, 1e-6);
+  EXPECT_LT(std::abs(d.dot((p - c).normalized())), 1e-6);
+  // k = 0.5: half of it
+  EXPECT_LT((command(0.5, theta * across, Vec3::Zero()) - still - paper - 0.5 * d).norm(), 1e-12);
+  // a translation: no difference
+  const Vec3 t(0.0003, -0.0002, 0.0001);
+  EXPECT_LT((command(1.0, Vec3::Zero(), t) - command(0.0, Vec3::Zero(), t)).norm(), 1e-15);
+}
+
 // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
 // is judged on the low-passed force, so a flickering 0.1 N reading still converges
 TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
