@@ -44,8 +44,9 @@
 // rad RMS with exact vision, 0.021-0.030 with 0.05 rad noise). The model: over a vision
 // interval the object turns by (I + G) Δc, Δc the rotation the contacts carried since the last
 // frame, G an unknown 3x3 matrix (how the pads slide and roll: the grasp's and the object's,
-// no model of either; taken as constant while the grasp holds, learned each run). G joins the filter's state: per palm axis k the state is (e_k, G_k), e_k the
-// orientation error and G_k row k of G; between frames e_k += G_k·Δc + w, w of variance
+// no model of either; taken as constant while the grasp holds, learned each run). G joins the
+// filter's state: per palm axis k the state is (e_k, G_k), e_k the orientation error and G_k
+// row k of G; between frames e_k += G_k·Δc + w, w of variance
 // d² Δt + (κ |Δc|)² (`carry_drift` κ: what the linear model misses grows with what the contacts
 // carry, not with time; still contacts are exact, so d can be small), G_k's prior standard
 // deviation s_G per entry, each entry bounded by `carry_bias_limit`. At a frame the estimate is
@@ -55,8 +56,8 @@
 // about (it keeps its prior there, and multiplies a small Δc). Measured (Fig. 8 task, the
 // default local controller, 0.5 cm + 0.05 rad seeds 1-8, with `orientation_drift` 0.002 and
 // `innovation_bound` 3 beside s_G 0.2, κ 0.05): RMS 0.021-0.030 -> 0.013-0.025, mean 0.0245 ->
-// 0.0208; exact vision: Ĝ stays zero. Exact vision (σ = 0) is taken at
-// once as before; off (s_G = 0): the scalar filter above.
+// 0.0208 (the default of scenarios/paper/local_controller.yaml since stop 23). Exact vision
+// (σ = 0) is taken at once as before, Ĝ stays zero; off (s_G = 0): the scalar filter above.
 //
 // inputs: vision PoseEstimate (stamped), grip contact points and fingertip frames (palm frame)
 // by finger. outputs: the pose estimate (palm frame). No object geometry, mass or friction.

@@ -34,11 +34,15 @@ controller:
   # object pose estimate (core/control/pose_estimator.h): the rolling fingertips carry it
   # between vision frames; vision pulls the position back slowly (1 s: vision's noise is
   # position noise) and the orientation by a per-axis Kalman gain on the accuracy vision states
-  # (orientation_sigma here would override it), drift rate d 0.01 rad/sqrt(s), the innovation's
-  # mean over 0.3 s catching the drift the contacts miss; exact vision is taken at once
+  # (orientation_sigma here would override it); the share of a rotation the contacts miss (the
+  # object spinning about the thumb's and M's normals, ~0.3 rad about z per rad about x) is
+  # learned as the carry bias G (prior 0.2 per entry), the drift grows with the rotation the
+  # contacts carry (0.05 of it) over a random walk of 0.002 rad/sqrt(s), the innovation's mean
+  # over 0.3 s checked at 3 sigma; exact vision is taken at once (none of this runs)
   estimator:
     {tactile: true, rolling: true, position_time: 1.0, orientation_time: 0.0,
-     orientation_drift: 0.01, innovation_time: 0.3, innovation_bound: 2.0}
+     orientation_drift: 0.002, innovation_time: 0.3, innovation_bound: 3.0,
+     carry_bias: 0.2, carry_drift: 0.05}
   auto_replan: true
   position:
     max_step_rotation: 0.004     # rad per cycle

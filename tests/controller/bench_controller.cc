@@ -2,6 +2,8 @@
 // laws, IK) and the whole task layer on top of it. Target: <= 20 us per tick.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "core/control/local_controller.h"
 #include "core/task/manipulation_controller.h"
 #include "tests/controller/test_util.h"
@@ -115,6 +117,44 @@ void BM_ManipulationControllerTick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ManipulationControllerTick);
+
+// the pose estimator over 500 Hz ticks with 0.05 rad orientation noise stated by vision, a frame
+// every 17th tick (30 Hz), the grip contacts turning 0.002 rad about x per tick (the Fig. 8
+// motion's pace): range(0) 0 = the scalar per-axis filter, 1 = with the carry bias (the 4-state
+// filter per axis, the default of local_controller.yaml since stop 23)
+void BM_PoseEstimatorTick(benchmark::State& state) {
+  PoseEstimatorConfig c;
+  c.orientation_drift = 0.002;
+  c.innovation_bound = 3.0;
+  if (state.range(0) != 0) {
+    c.carry_bias = 0.2;
+    c.carry_drift = 0.05;
+  }
+  PoseEstimator est(c);
+  const std::array<bool, kNumFingers> grip = {true, true, true, true};
+  const Vec3 o(0.085, 0, 0.055);
+  const Vec3 d[4] = {{0.2, 0, -1}, {-0.3, 0.5, 1}, {0, 0, 1}, {-0.3, -0.5, 1}};
+  PoseEstimate vision;
+  vision.valid = true;
+  vision.orientation_sigma = Vec3::Constant(0.05);
+  vision.position_sigma = Vec3::Constant(0.005);
+  double t = 0, angle = 0;
+  int tick = 0;
+  for (auto _ : state) {
+    t += 0.002;
+    angle = std::fmod(angle + 0.002, 0.2);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Vec3::UnitX()).toRotationMatrix();
+    std::array<Vec3, kNumFingers> points;
+    for (int i = 0; i < kNumFingers; ++i) points[i] = o + R * (0.025 * d[i].normalized());
+    if (tick++ % 17 == 0) {
+      vision.stamp = t;
+      vision.pose.linear() = Eigen::AngleAxisd(angle + 0.01, Vec3::UnitX()).toRotationMatrix();
+      vision.pose.translation() = o;
+    }
+    benchmark::DoNotOptimize(est.Update(vision, grip, points));
+  }
+}
+BENCHMARK(BM_PoseEstimatorTick)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace inhand
