@@ -75,29 +75,39 @@ void PoseEstimator::Anchor(int i, const Vec3& point, const Tips* tips) {
   anchored_[i] = true;
 }
 
+Vec3 PoseEstimator::VisionError(const PoseEstimate& vision) const {
+  const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
+  return err.angle() * err.axis();
+}
+
+double PoseEstimator::DriftExcess(int k, double e, double prior, double s2, double b) {
+  // drift the random walk does not explain: the innovation's mean beyond its spread
+  innovation_[k] += b * (e - innovation_[k]);
+  const double c2 = config_.innovation_bound * config_.innovation_bound;
+  return std::max(0.0, innovation_[k] * innovation_[k] - c2 * b / (2 - b) * (prior + s2));
+}
+
+void PoseEstimator::Turn(const Vec3& step) {
+  if (step.norm() > 0)
+    pose_.linear() =
+        Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
+}
+
 void PoseEstimator::CorrectOrientation(const PoseEstimate& vision, const Vec3& sigma, double dt) {
   // per-axis Kalman gain on the rotation vector from the estimate to vision (palm axes)
-  const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
-  const Vec3 e = err.angle() * err.axis();
+  const Vec3 e = VisionError(vision);
   const double d2 = config_.orientation_drift * config_.orientation_drift;
   const double b = config_.innovation_time > 0 ? std::min(1.0, dt / config_.innovation_time) : 0;
-  const double c2 = config_.innovation_bound * config_.innovation_bound;
   Vec3 step;
   for (int k = 0; k < 3; ++k) {
     double prior = variance_[k] + d2 * dt;
     const double s2 = sigma[k] * sigma[k];
-    if (b > 0) {
-      // drift the random walk does not explain: the innovation's mean beyond its spread
-      innovation_[k] += b * (e[k] - innovation_[k]);
-      prior += std::max(0.0, innovation_[k] * innovation_[k] - c2 * b / (2 - b) * (prior + s2));
-    }
+    if (b > 0) prior += DriftExcess(k, e[k], prior, s2, b);
     const double gain = s2 > 0 ? prior / (prior + s2) : 1.0;
     variance_[k] = (1 - gain) * prior;
     step[k] = gain * e[k];
   }
-  if (step.norm() > 0)
-    pose_.linear() =
-        Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
+  Turn(step);
 }
 
 void PoseEstimator::CorrectCarried(const PoseEstimate& vision, const Vec3& sigma, double dt) {
@@ -115,12 +125,10 @@ void PoseEstimator::CorrectCarried(const PoseEstimate& vision, const Vec3& sigma
   const Vec3 dc = RotationVector(pose_.linear() * frame_rotation_.transpose());
   const Vec3 missed = carry_gain_ * dc;
   if (missed.norm() > 0) pose_.linear() = RotationFromVector(missed) * pose_.linear();
-  const Eigen::AngleAxisd err(vision.pose.linear() * pose_.linear().transpose());
-  const Vec3 e = err.angle() * err.axis();
+  const Vec3 e = VisionError(vision);
   const double d2 = config_.orientation_drift * config_.orientation_drift;
   const double k2 = config_.carry_drift * config_.carry_drift;
   const double b = config_.innovation_time > 0 ? std::min(1.0, dt / config_.innovation_time) : 0;
-  const double c2 = config_.innovation_bound * config_.innovation_bound;
   const double limit = config_.carry_bias_limit;
   Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
   F.block<1, 3>(0, 1) = dc.transpose();
@@ -129,11 +137,7 @@ void PoseEstimator::CorrectCarried(const PoseEstimate& vision, const Vec3& sigma
     Eigen::Matrix4d P = F * carry_cov_[k] * F.transpose();
     P(0, 0) += d2 * dt + k2 * dc.squaredNorm();
     const double s2 = sigma[k] * sigma[k];
-    if (b > 0) {
-      innovation_[k] += b * (e[k] - innovation_[k]);
-      P(0, 0) +=
-          std::max(0.0, innovation_[k] * innovation_[k] - c2 * b / (2 - b) * (P(0, 0) + s2));
-    }
+    if (b > 0) P(0, 0) += DriftExcess(k, e[k], P(0, 0), s2, b);
     const double S = P(0, 0) + s2;
     if (S <= 0) {  // exact vision on this axis: take it, G unchanged
       step[k] = e[k];
@@ -152,9 +156,7 @@ void PoseEstimator::CorrectCarried(const PoseEstimate& vision, const Vec3& sigma
     for (int j = 0; j < 3; ++j)
       carry_gain_(k, j) = std::clamp(carry_gain_(k, j) + x[1 + j], -limit, limit);
   }
-  if (step.norm() > 0)
-    pose_.linear() =
-        Eigen::AngleAxisd(step.norm(), step.normalized()).toRotationMatrix() * pose_.linear();
+  Turn(step);
   frame_rotation_ = pose_.linear();
 }
 

@@ -137,6 +137,12 @@ class PoseEstimator {
   void CorrectOrientation(const PoseEstimate& vision, const Vec3& sigma, double dt);
   // the same with the carry bias in the state (carry_bias > 0)
   void CorrectCarried(const PoseEstimate& vision, const Vec3& sigma, double dt);
+  // shared by both: the rotation vector from the estimate to vision (palm axes); the variance
+  // the innovation's mean adds to axis k's prior (its drift beyond its spread, b = Δt / T_m,
+  // s2 = σ_k²; updates the mean); the estimate turned by a correction step
+  Vec3 VisionError(const PoseEstimate& vision) const;
+  double DriftExcess(int k, double e, double prior, double s2, double b);
+  void Turn(const Vec3& step);
 
   PoseEstimatorConfig config_;
   Pose pose_ = Pose::Identity();

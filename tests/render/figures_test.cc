@@ -388,8 +388,9 @@ TEST(Figures, PlottedLineIsInThePng) {
   EXPECT_GT(CountPixels(png, blue), 900);
 
   // in the paper figure, the blue "true" force of every finger shows
-  WritePaperFigures(SyntheticTrace(), dir.string(),
-                    {.png = true, .svg = false, .pdf = false, .png_scale = 2.0, .title_suffix = {}});
+  WritePaperFigures(
+      SyntheticTrace(), dir.string(),
+      {.png = true, .svg = false, .pdf = false, .png_scale = 2.0, .title_suffix = {}});
   EXPECT_GT(CountPixels((dir / "fig10_role_switching.png").string(), blue), 4000);
 }
 
