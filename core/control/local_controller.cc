@@ -34,6 +34,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   force_bound_.fill(-1.0);
   undelivered_ = bound_undelivered_ = Vec3::Zero();
   gripping_.fill(false);
+  rigid_.fill(false);
   tip_point_valid_.fill(false);
   kinematics_valid_ = false;
   slip_speed_.fill(0.0);
@@ -498,9 +499,12 @@ LocalOutput LocalManipulationController::Step(
       case PrimitiveKind::kComposite: {
         Vec3 dp_ff = Vec3::Zero(), dp_fb = Vec3::Zero();
         if (object.active && a.manipulating) {
+          // link_reaction: from the link skin's touch on, this finger moves with the object
+          if (config_.link_reaction && frame.link_tactile[i].in_contact) rigid_[i] = true;
           // the moved point: the contact, or towards the tip centre (rolling_motion)
           Vec3 p = tac.in_contact ? tac.point : tip_[i];
-          if (config_.rolling_motion > 0) p += config_.rolling_motion * (tip_[i] - p);
+          const double k = rigid_[i] ? 1.0 : config_.rolling_motion;
+          if (k > 0) p += k * (tip_[i] - p);
           dp_ff = PositionPlanner::Displacement(object.estimate, m_ff, p);
           dp_fb = PositionPlanner::Displacement(object.estimate, m_fb, p);
         }
@@ -544,6 +548,7 @@ LocalOutput LocalManipulationController::Step(
         break;
     }
     if (a.law != PrimitiveKind::kComposite) tangent_offset_[i].setZero();
+    if (!(a.law == PrimitiveKind::kComposite && object.active && a.manipulating)) rigid_[i] = false;
     if (!u.isZero()) direction_[i] = u;
     fo.x_cmd = s.x_cmd;
     gripping_[i] = a.law == PrimitiveKind::kComposite && tac.in_contact;
@@ -551,7 +556,7 @@ LocalOutput LocalManipulationController::Step(
 
     if (a.law != PrimitiveKind::kNone) {
       // link_motion: the distal joint of the last command moved with the object like the contact
-      const bool link = config_.link_motion && a.law == PrimitiveKind::kComposite &&
+      const bool link = (config_.link_motion || rigid_[i]) && a.law == PrimitiveKind::kComposite &&
                         object.active && a.manipulating;
       Vec3 link_target = Vec3::Zero();
       if (link) {

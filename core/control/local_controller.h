@@ -178,6 +178,20 @@ struct LocalControllerConfig {
   // rolling_motion 1 the link's touch comes at the rotation's turning point instead of mid-way
   // (a margin, not a cure). Off: the posture pull.
   bool link_motion = false;
+  // Link reaction: a grip finger whose link skin (SensorFrame::link_tactile) senses the object
+  // while it manipulates moves from then on, until its manipulation ends, as if fixed to the
+  // object: its tip centre and its distal joint as material points of the object (the laws of
+  // rolling_motion at k = 1 and of link_motion above, for that finger only). Why: eq. (2) moves
+  // the tip without turning it, so the object turns by θ against the finger's last link; where
+  // that link lies close along the object (a flat top, an edge: F on the Fig. 8 rounded box,
+  // 8 mm edges, its distal link touching at the rotation's peak) the object turns into it, the
+  // pad unloads and the grip error grows (0.213 of desired). Moving that finger with the object
+  // keeps the link where it was against it (the rounded box: grip error 0.063, RMS 0.0035 rad).
+  // It is not the default for every finger: where nothing touches a link (spheres, cylinders),
+  // the tip rolls as the paper's eq. (2) says, and fixing it to the object asks it to slide
+  // (both keys for every finger: the Fig. 8 cylinder 0.0062 -> 0.0193 rad). Sensed only: the link
+  // skin's contact flag. false: off.
+  bool link_reaction = false;
   // The grip by friction feasibility (core/control/grip_solver.h): each grip contact's full
   // force vector from the LP (S1)-(S5) on the sensed normals, the resultant R above and the
   // load's moment (ô - c) x R about the contacts' centroid (ô the object centre estimate: the
@@ -414,6 +428,7 @@ class LocalManipulationController {
   // commanded, and the object's unexpected velocity v (EMA)
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};
   std::array<bool, kNumFingers> gripping_{};
+  std::array<bool, kNumFingers> rigid_{};  // link_reaction's latch
   Vec3 velocity_ = Vec3::Zero();
   // slip: the contact point in the tip link's frame last tick, its speed there (EMA), s_i
   std::array<Vec3, kNumFingers> tip_point_{};

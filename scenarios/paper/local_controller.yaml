@@ -31,6 +31,11 @@ controller:
   # side fingers) and give the least torque about the thumb-middle axis
   min_force: 0.6
   explore_force: 0.1         # exploration finger's contact force [N]
+  # a grip finger whose link skin touches the object while it manipulates moves with the
+  # object from then on (core/control/local_controller.h, link_reaction): the object turning
+  # into a finger's last link (F on the rounded box: grip error 0.213) no longer unloads its pad
+  # (0.063); where no link touches (every paper scenario) nothing changes
+  link_reaction: true
   # object pose estimate (core/control/pose_estimator.h): the rolling fingertips carry it
   # between vision frames; vision pulls the position back slowly (1 s: vision's noise is
   # position noise) and the orientation by a per-axis Kalman gain on the accuracy vision states

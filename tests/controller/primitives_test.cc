@@ -432,6 +432,72 @@ TEST(RollingMotion, TheTipCentreMovesWithTheObjectAndTheNormalTurnsWithIt) {
   EXPECT_LT((command(1.0, Vec3::Zero(), t) - command(0.0, Vec3::Zero(), t)).norm(), 1e-15);
 }
 
+// link_reaction (local_controller.h): a manipulating grip finger whose link skin senses the
+// object moves from then on as rolling_motion 1 + link_motion would move it, until its
+// manipulation ends; without a link touch it moves as the paper's eq. (2) does
+TEST(LinkReaction, ALinkTouchFixesThatFingerToTheObjectUntilItsManipulationEnds) {
+  const Finger fingers[2] = {kT, kM};
+  const SensorFrame frame = PinchFrame();
+  SensorFrame touched = frame;
+  touched.link_tactile[Index(kT)] = LinkTactileReading{true, 0.3, 3};
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) {
+    a[Index(f)].law = PrimitiveKind::kComposite;
+    a[Index(f)].manipulating = true;
+  }
+  const Vec3 c = Hand().TipPosition(kT, HandModel::Slice(frame.q, kT));
+  const Vec3 across = (frame.tactile[Index(kT)].point - c).unitOrthogonal();
+  auto make = [](bool reaction, double k, bool link) {
+    LocalControllerConfig config;
+    config.normal_directions = true;
+    config.link_reaction = reaction;
+    config.rolling_motion = k;
+    config.link_motion = link;
+    config.position.rotation_gain = config.position.translation_gain = 0.0;
+    return std::make_unique<LocalManipulationController>(Hand(), config);
+  };
+  ObjectTarget object;
+  object.active = true;
+  object.estimate = object.previous = frame.object.pose;
+  object.target = ObjectMotionProfile::Apply(frame.object.pose, 0.003 * across, Vec3::Zero());
+  auto step = [&](LocalManipulationController& local, const SensorFrame& f,
+                  const std::array<FingerAssignment, kNumFingers>& assign) {
+    return local.Step(f, object, assign);
+  };
+  auto reacting = make(true, 0.0, false), fixed = make(false, 1.0, true),
+       paper = make(true, 0.0, false), plain = make(false, 0.0, false);
+  for (auto* l : {reacting.get(), fixed.get(), paper.get(), plain.get()}) l->Reset(frame);
+  // the touch: the thumb moves as the fixed finger does (tip centre and distal joint), M too
+  // (it is rigid in neither: its command is the plain one in both)
+  const LocalOutput r1 = step(*reacting, touched, a), f1 = step(*fixed, frame, a);
+  const LocalOutput p1 = step(*paper, frame, a), n1 = step(*plain, frame, a);
+  EXPECT_EQ(r1.finger[Index(kT)].x_cmd, f1.finger[Index(kT)].x_cmd);
+  EXPECT_EQ(HandModel::Slice(r1.q_desired, kT), HandModel::Slice(f1.q_desired, kT));
+  EXPECT_EQ(r1.finger[Index(kM)].x_cmd, n1.finger[Index(kM)].x_cmd);
+  // without a touch the key changes nothing, and the fixed finger differs from the rolling one
+  EXPECT_EQ(p1.finger[Index(kT)].x_cmd, n1.finger[Index(kT)].x_cmd);
+  EXPECT_EQ(p1.q_desired, n1.q_desired);
+  ASSERT_GT((f1.finger[Index(kT)].x_cmd - n1.finger[Index(kT)].x_cmd).norm(), 1e-6);
+  // latched: the skin reads nothing in the next tick, the thumb still moves as the fixed one
+  const LocalOutput r2 = step(*reacting, frame, a), f2 = step(*fixed, frame, a);
+  EXPECT_EQ(r2.finger[Index(kT)].x_cmd, f2.finger[Index(kT)].x_cmd);
+  // the manipulation ends (a tick holding): the latch is gone; the next manipulating tick moves
+  // the thumb's command by the rolling law's step, not the fixed one's
+  std::array<FingerAssignment, kNumFingers> holding = a;
+  for (Finger f : fingers) holding[Index(f)].manipulating = false;
+  step(*reacting, frame, holding);
+  step(*fixed, frame, holding);
+  step(*plain, frame, holding);
+  const Vec3 x_r = step(*reacting, frame, holding).finger[Index(kT)].x_cmd;
+  const Vec3 x_f = step(*fixed, frame, holding).finger[Index(kT)].x_cmd;
+  const Vec3 d_r = step(*reacting, frame, a).finger[Index(kT)].x_cmd - x_r;
+  const Vec3 d_f = step(*fixed, frame, a).finger[Index(kT)].x_cmd - x_f;
+  const Vec3 x_n = step(*plain, frame, holding).finger[Index(kT)].x_cmd;
+  const Vec3 d_n = step(*plain, frame, a).finger[Index(kT)].x_cmd - x_n;
+  EXPECT_LT((d_r - d_n).norm(), 1e-9);
+  EXPECT_GT((d_f - d_n).norm(), 1e-6);
+}
+
 // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
 // is judged on the low-passed force, so a flickering 0.1 N reading still converges
 TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
