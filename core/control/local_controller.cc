@@ -35,6 +35,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   undelivered_ = bound_undelivered_ = Vec3::Zero();
   gripping_.fill(false);
   rigid_.fill(false);
+  grip_set_ = 0;
   tip_point_valid_.fill(false);
   kinematics_valid_ = false;
   slip_speed_.fill(0.0);
@@ -380,6 +381,13 @@ LocalOutput LocalManipulationController::Step(
     const std::array<FingerAssignment, kNumFingers>& assignment) {
   const double dt = std::max(0.0, frame.t - last_t_);
   last_t_ = frame.t;
+  // the grip's fingers by role: one leaving it (a regrasp) ends the grasp the estimator's
+  // carry bias was learned on (fingers joining it at the grasp keep it: nothing learned yet)
+  int grip_set = 0;
+  for (int i = 0; i < kNumFingers; ++i)
+    if (assignment[i].law == PrimitiveKind::kComposite) grip_set |= 1 << i;
+  if (grip_set_ & ~grip_set) estimator_.ForgetCarryBias();
+  grip_set_ = grip_set;
   UpdateContacts(frame);
   UpdateVelocity(frame, assignment, dt);
   UpdateSlip(frame, dt);

@@ -429,6 +429,7 @@ class LocalManipulationController {
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};
   std::array<bool, kNumFingers> gripping_{};
   std::array<bool, kNumFingers> rigid_{};  // link_reaction's latch
+  int grip_set_ = 0;  // bit i: finger i under the composite law (a grip role) last tick
   Vec3 velocity_ = Vec3::Zero();
   // slip: the contact point in the tip link's frame last tick, its speed there (EMA), s_i
   std::array<Vec3, kNumFingers> tip_point_{};

@@ -29,6 +29,11 @@ void PoseEstimator::Reset() {
   carry_valid_ = false;
 }
 
+void PoseEstimator::ForgetCarryBias() {
+  carry_gain_.setZero();
+  carry_valid_ = false;
+}
+
 Vec3 PoseEstimator::Carried(int i, const std::array<Vec3, kNumFingers>& points,
                             const Tips* tips) const {
   return tips ? Vec3((*tips)[i] * tip_anchor_[i]) : points[i];

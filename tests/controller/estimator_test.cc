@@ -243,9 +243,7 @@ TEST(PoseEstimator, VisionTakesOverWhereTheContactsMissPartOfTheRotation) {
 // the Fig. 8 motion (0 -> 0.2 -> 0 rad about x, min-jerk, 2 s each way, then 1 s still) of an
 // object that also spins about z by `spin` rad per rad about x, which the contacts do not show
 // (they carry the turn about x only); the RMS orientation error of the estimate over the motion
-double SpinRms(const PoseEstimatorConfig& c, double sigma, double spin, unsigned seed,
-               Eigen::Matrix3d* gain = nullptr) {
-  PoseEstimator est(c);
+double SpinRms(PoseEstimator& est, double sigma, double spin, unsigned seed) {
   NoisyVision vision(sigma, seed);
   const Vec3 c0(0.085, 0, 0.055);
   auto angle = [](double t) {
@@ -264,8 +262,14 @@ double SpinRms(const PoseEstimatorConfig& c, double sigma, double spin, unsigned
       ++count;
     }
   }
-  if (gain) *gain = est.carry_gain();
   return std::sqrt(sq / count);
+}
+double SpinRms(const PoseEstimatorConfig& c, double sigma, double spin, unsigned seed,
+               Eigen::Matrix3d* gain = nullptr) {
+  PoseEstimator est(c);
+  const double rms = SpinRms(est, sigma, spin, seed);
+  if (gain) *gain = est.carry_gain();
+  return rms;
 }
 
 TEST(PoseEstimator, TheCarryBiasLearnsTheShareOfARotationTheContactsMiss) {
@@ -296,6 +300,31 @@ TEST(PoseEstimator, TheCarryBiasLearnsTheShareOfARotationTheContactsMiss) {
   SpinRms(on, 0.0, 0.3, 1, &g);
   EXPECT_NEAR(g(2, 0), 0.3, 0.08);
   EXPECT_NEAR(g(0, 0), 0.0, 0.05);
+}
+
+TEST(PoseEstimator, ANewGraspForgetsTheCarryBiasOfTheLastOne) {
+  // one grasp spins the object +0.3 rad about z per rad about x, the next (after a regrasp)
+  // -0.3: forgotten at the switch, the second grasp's share is learned from its own prior;
+  // kept, the first grasp's share is still most of what the estimate believes
+  PoseEstimatorConfig on;
+  on.carry_bias = 0.3;
+  on.carry_drift = 0.1;
+  on.orientation_drift = 0.002;
+  on.innovation_bound = 3.0;
+  on.orientation_sigma = Vec3::Constant(0.05);
+  PoseEstimator kept(on), forgot(on);
+  SpinRms(kept, 0.0, 0.3, 1);
+  SpinRms(forgot, 0.0, 0.3, 1);
+  ASSERT_GT(forgot.carry_gain()(2, 0), 0.2);
+  forgot.ForgetCarryBias();
+  EXPECT_TRUE(forgot.carry_gain().isZero());
+  // the estimate itself is kept: the pose does not jump
+  EXPECT_LT(Angle(forgot.pose(), kept.pose()), 1e-12);
+  const double rms_kept = SpinRms(kept, 0.0, -0.3, 1);
+  const double rms_forgot = SpinRms(forgot, 0.0, -0.3, 1);
+  EXPECT_LT(forgot.carry_gain()(2, 0), -0.2);
+  EXPECT_GT(kept.carry_gain()(2, 0), forgot.carry_gain()(2, 0) + 0.05);
+  EXPECT_LT(rms_forgot, rms_kept);
 }
 
 TEST(PoseEstimator, TheCarryBiasIsOffByDefaultAndLeavesExactVisionAsItIs) {
