@@ -34,6 +34,22 @@ add_test(NAME grip_solver_heavy
 set_tests_properties(grip_solver_heavy PROPERTIES LABELS "sweep" TIMEOUT 300
   ENVIRONMENT OBJECT_MATRIX=grip_solver_heavy)
 
+# the local controller about palm y, z and the diagonal on nine objects (beyond issue 9's x-only
+# matrix; label long): every sphere, ellipsoid and capsule row in the matrix's noise-free bounds;
+# the boxes' rows are out today (the fingers' distal links lie ~2 mm over a flat top: any turn
+# lifts it into them; docs/robustness.md) and are listed, not asserted
+add_test(NAME local_axis_matrix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
+set_tests_properties(local_axis_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE
+  ENVIRONMENT "OBJECT_MATRIX=local_axis_matrix;KNOWN_OUT=_shape-(rounded_box|box_small)$")
+
+# the rounded boxes held with the link reaction (scenarios/sweeps/link_reaction_boxes.yaml; two
+# runs, seconds): F's distal link touches them at the rotation's peak
+add_test(NAME link_reaction_boxes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
+set_tests_properties(link_reaction_boxes PROPERTIES LABELS "sweep" TIMEOUT 300
+  ENVIRONMENT OBJECT_MATRIX=link_reaction_boxes)
+
 # the gait object matrix of issue 10, every row asserted (a few minutes; label long)
 add_test(NAME gait_object_matrix
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gait_object_matrix_test.sh ${sweep_args})
