@@ -272,16 +272,22 @@ double SpinRms(const PoseEstimatorConfig& c, double sigma, double spin, unsigned
   return rms;
 }
 
+// the carry bias on, with the drift terms the tests below learn it with
+PoseEstimatorConfig CarryBiasOn() {
+  PoseEstimatorConfig c;
+  c.carry_bias = 0.3;
+  c.carry_drift = 0.1;
+  c.orientation_drift = 0.002;
+  c.innovation_bound = 3.0;
+  return c;
+}
+
 TEST(PoseEstimator, TheCarryBiasLearnsTheShareOfARotationTheContactsMiss) {
   // 0.3 rad about z per rad about x that no contact shows (the Fig. 8 grasp's spin about its
   // axis): the scalar filter lags it by what the random walk allows; the carry bias learns G_zx
   // from the innovations and turns the estimate by it as the contacts carry the turn
   const PoseEstimatorConfig off;
-  PoseEstimatorConfig on = off;
-  on.carry_bias = 0.3;
-  on.carry_drift = 0.1;
-  on.orientation_drift = 0.002;
-  on.innovation_bound = 3.0;
+  PoseEstimatorConfig on = CarryBiasOn();
   double sum_on = 0, sum_off = 0;
   for (unsigned seed = 1; seed <= 8; ++seed) {
     Eigen::Matrix3d g;
@@ -306,11 +312,7 @@ TEST(PoseEstimator, ANewGraspForgetsTheCarryBiasOfTheLastOne) {
   // one grasp spins the object +0.3 rad about z per rad about x, the next (after a regrasp)
   // -0.3: forgotten at the switch, the second grasp's share is learned from its own prior;
   // kept, the first grasp's share is still most of what the estimate believes
-  PoseEstimatorConfig on;
-  on.carry_bias = 0.3;
-  on.carry_drift = 0.1;
-  on.orientation_drift = 0.002;
-  on.innovation_bound = 3.0;
+  PoseEstimatorConfig on = CarryBiasOn();
   on.orientation_sigma = Vec3::Constant(0.05);
   PoseEstimator kept(on), forgot(on);
   SpinRms(kept, 0.0, 0.3, 1);
@@ -329,9 +331,7 @@ TEST(PoseEstimator, ANewGraspForgetsTheCarryBiasOfTheLastOne) {
 
 TEST(PoseEstimator, TheCarryBiasIsOffByDefaultAndLeavesExactVisionAsItIs) {
   EXPECT_EQ(PoseEstimatorConfig{}.carry_bias, 0.0);
-  PoseEstimatorConfig on;
-  on.carry_bias = 0.3;
-  on.carry_drift = 0.1;
+  const PoseEstimatorConfig on = CarryBiasOn();
   // exact vision is taken at once either way: the same estimate, tick by tick
   PoseEstimator a(PoseEstimatorConfig{}), b(on);
   NoisyVision vision(0.0, 1);
