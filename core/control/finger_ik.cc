@@ -17,8 +17,19 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
   IkResult out;
   Vec3 p;
   TipJacobian J;
+  Vec3 d;  // with link_target: the distal joint and its Jacobian
+  TipJacobian Jd;
   for (int it = 0; it < config_.max_iterations; ++it) {
-    model_->TipPositionAndJacobian(f, q, &p, &J);
+    if (link_target != nullptr) {
+      // one pass over the chain for the tip, the distal joint and both Jacobians
+      const HandModel::LinkFrames frames = model_->Frames(f, q);
+      p = frames[kJointsPerFinger].translation();
+      J = model_->Jacobian(f, frames);
+      d = frames[kJointsPerFinger - 1].translation();
+      Jd = model_->PointJacobian(f, frames, d);
+    } else {
+      model_->TipPositionAndJacobian(f, q, &p, &J);
+    }
     const Vec3 e = target - p;
     out.residual = e.norm();
     if (out.residual < config_.tolerance) break;
@@ -34,8 +45,6 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
       if (link_target != nullptr) {
         // the distal joint's error left after the tip's step, by the null-space motion that
         // moves it (damped least squares on Jd N)
-        const Vec3 d = DistalJoint(f, q);
-        const TipJacobian Jd = model_->PointJacobian(f, q, d);
         const Eigen::Matrix4d NA = N * active.asDiagonal();
         const TipJacobian JdN = Jd * NA;
         const Vec3 ed = *link_target - d - Jd * (Jp * e);

@@ -147,6 +147,14 @@ TipJacobian HandModel::PointJacobian(Finger f, const FingerJoints& q, const Vec3
   return J;
 }
 
+TipJacobian HandModel::PointJacobian(Finger f, const LinkFrames& frames, const Vec3& point) const {
+  const Chain& c = chains_[Index(f)];
+  TipJacobian J;
+  for (int j = 0; j < kJointsPerFinger; ++j)
+    J.col(j) = (frames[j].linear() * c.joints[j].axis).cross(point - frames[j].translation());
+  return J;
+}
+
 TipJacobian HandModel::Jacobian(Finger f, const FingerJoints& q) const {
   Vec3 p;
   TipJacobian J;

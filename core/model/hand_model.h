@@ -54,6 +54,8 @@ class HandModel {
   // d point / dq of a point fixed to the tip link, given where it is at q (palm frame): a
   // contact point on the fingertip
   TipJacobian PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const;
+  // the same from the frames Frames(f, q) gave
+  TipJacobian PointJacobian(Finger f, const LinkFrames& frames, const Vec3& point) const;
 
   double tip_radius(Finger f) const { return chains_[Index(f)].tip_radius; }
   // the joints' torque limits [N m] (0 where the URDF states none)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/control/finger_ik.h"
 #include "core/control/local_controller.h"
 #include "core/task/manipulation_controller.h"
 #include "tests/controller/test_util.h"
@@ -155,6 +156,27 @@ void BM_PoseEstimatorTick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PoseEstimatorTick)->Arg(0)->Arg(1);
+
+// one IK solve of a finger (the default ik block: 8 iterations, damping 0.01) towards a tip
+// target 2 mm off, range(0): 0 = the posture pull, 1 = with a distal-joint target (link_motion,
+// and the link reaction after a touch: one pass over the chain per iteration for the tip, the
+// distal joint and both Jacobians)
+void BM_FingerIkSolve(benchmark::State& state) {
+  IkConfig c;
+  c.damping = 0.01;
+  c.max_iterations = 8;
+  c.null_gain = 0.05;
+  c.max_joint_step = 0.2;
+  c.tolerance = 0.0;  // every iteration runs
+  const FingerIk ik(testing::Hand(), c);
+  const FingerJoints q = HandModel::Slice(testing::GraspPosture(), Finger::kFore);
+  const Vec3 target = testing::Hand().TipPosition(Finger::kFore, q) + Vec3(0, 0.001, 0.002);
+  const Vec3 link = ik.DistalJoint(Finger::kFore, q) + Vec3(0, 0.001, 0.002);
+  const bool with_link = state.range(0) != 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ik.Solve(Finger::kFore, target, q, q, with_link ? &link : nullptr));
+}
+BENCHMARK(BM_FingerIkSolve)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace inhand
