@@ -463,6 +463,11 @@ LocalOutput LocalManipulationController::Step(
     fo.law = a.law;
     const TactileReading& tac = frame.tactile[i];
     const double f_meas = tac.in_contact ? tac.force : 0.0;
+    // a grip finger carrying the object's motion; link_reaction latches while it does, from the
+    // link skin's touch on (this finger moves with the object), and clears when it stops
+    const bool moving = a.law == PrimitiveKind::kComposite && object.active && a.manipulating;
+    rigid_[i] =
+        moving && (rigid_[i] || (config_.link_reaction && frame.link_tactile[i].in_contact));
 
     // force direction: planned through the centroid, else the normal estimate, else the last
     Vec3 u = direction_[i];
@@ -506,9 +511,7 @@ LocalOutput LocalManipulationController::Step(
         break;
       case PrimitiveKind::kComposite: {
         Vec3 dp_ff = Vec3::Zero(), dp_fb = Vec3::Zero();
-        if (object.active && a.manipulating) {
-          // link_reaction: from the link skin's touch on, this finger moves with the object
-          if (config_.link_reaction && frame.link_tactile[i].in_contact) rigid_[i] = true;
+        if (moving) {
           // the moved point: the contact, or towards the tip centre (rolling_motion)
           Vec3 p = tac.in_contact ? tac.point : tip_[i];
           const double k = rigid_[i] ? 1.0 : config_.rolling_motion;
@@ -556,7 +559,6 @@ LocalOutput LocalManipulationController::Step(
         break;
     }
     if (a.law != PrimitiveKind::kComposite) tangent_offset_[i].setZero();
-    if (!(a.law == PrimitiveKind::kComposite && object.active && a.manipulating)) rigid_[i] = false;
     if (!u.isZero()) direction_[i] = u;
     fo.x_cmd = s.x_cmd;
     gripping_[i] = a.law == PrimitiveKind::kComposite && tac.in_contact;
@@ -564,8 +566,7 @@ LocalOutput LocalManipulationController::Step(
 
     if (a.law != PrimitiveKind::kNone) {
       // link_motion: the distal joint of the last command moved with the object like the contact
-      const bool link = (config_.link_motion || rigid_[i]) && a.law == PrimitiveKind::kComposite &&
-                        object.active && a.manipulating;
+      const bool link = (config_.link_motion || rigid_[i]) && moving;
       Vec3 link_target = Vec3::Zero();
       if (link) {
         const Vec3 d = ik_.DistalJoint(f, HandModel::Slice(q_des_, f));

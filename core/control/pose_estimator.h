@@ -100,8 +100,9 @@ class PoseEstimator {
 
   void Reset();
   // a new grasp: Ĝ of the carry bias is forgotten (back to its prior at the next frame). G is
-  // how this grasp's pads slide and roll on this object; after a finger joins or leaves the
-  // grip (a regrasp) the last grasp's share says nothing about the next one's
+  // how this grasp's pads slide and roll on this object; after a regrasp the last grasp's
+  // share says nothing about the next one's (the local controller calls it when a finger
+  // leaves the grip)
   void ForgetCarryBias();
   // grip[i]: finger i is a grip contact this tick, at points[i] (palm frame). Without the
   // fingertip frames the sensed points carry the pose (`rolling` unused).

@@ -163,12 +163,7 @@ TipJacobian HandModel::Jacobian(Finger f, const FingerJoints& q) const {
 }
 
 TipJacobian HandModel::Jacobian(Finger f, const LinkFrames& frames) const {
-  const Chain& c = chains_[Index(f)];
-  const Vec3 p = frames[kJointsPerFinger].translation();
-  TipJacobian J;
-  for (int j = 0; j < kJointsPerFinger; ++j)
-    J.col(j) = (frames[j].linear() * c.joints[j].axis).cross(p - frames[j].translation());
-  return J;
+  return PointJacobian(f, frames, frames[kJointsPerFinger].translation());
 }
 
 FingerJoints HandModel::Effort(Finger f) const {

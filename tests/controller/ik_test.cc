@@ -17,12 +17,17 @@ FingerJoints RandomWithin(std::mt19937* rng, const FingerJoints& lo, const Finge
   return q;
 }
 
-TEST(FingerIk, ReachesReachableTargets) {
+// an IK that iterates to `tolerance` without the per-tick joint-step bound
+FingerIk Converging(double tolerance) {
   IkConfig c;
   c.max_iterations = 60;
   c.max_joint_step = 10.0;
-  c.tolerance = 1e-6;
-  const FingerIk ik(Hand(), c);
+  c.tolerance = tolerance;
+  return FingerIk(Hand(), c);
+}
+
+TEST(FingerIk, ReachesReachableTargets) {
+  const FingerIk ik = Converging(1e-6);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0, 0.15);
   int solved = 0, total = 0;
@@ -49,11 +54,7 @@ TEST(FingerIk, ReachesReachableTargets) {
 // reaches together: with the link target the IK finds both, with the posture pull (towards
 // q0) the tip only, its distal joint never nearer
 TEST(FingerIk, ALinkTargetPlacesTheDistalJointTheTipKeepsPriority) {
-  IkConfig c;
-  c.max_iterations = 60;
-  c.max_joint_step = 10.0;
-  c.tolerance = 1e-9;
-  const FingerIk ik(Hand(), c);
+  const FingerIk ik = Converging(1e-9);
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0, 0.1);
   int placed = 0, total = 0;
