@@ -35,6 +35,8 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   undelivered_ = bound_undelivered_ = Vec3::Zero();
   gripping_.fill(false);
   rigid_.fill(false);
+  leans_.fill(false);
+  was_carrying_.fill(false);
   grip_set_ = 0;
   tip_point_valid_.fill(false);
   kinematics_valid_ = false;
@@ -62,6 +64,13 @@ void LocalManipulationController::UpdateKinematics(const JointVector& q) {
   }
   kinematics_q_ = q;
   kinematics_valid_ = true;
+}
+
+// link_lean's test: the distal joint d no farther from the contact's tangent plane than the tip
+// centre c, i.e. (c - d)·n < 0 with n the sensed normal into the object
+bool LocalManipulationController::LinkLeans(const SensorFrame& frame, int i) const {
+  return frame.tactile[i].in_contact && !normal_[i].isZero() &&
+         (tip_[i] - frames_[i][kJointsPerFinger - 1].translation()).dot(normal_[i]) < 0.0;
 }
 
 void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
@@ -455,6 +464,19 @@ LocalOutput LocalManipulationController::Step(
   if (config_.tangential_gain > 0 && config_.servo.kp > 0 && out.plan.valid && !relief_over)
     TangentialErrors(frame, assignment, out.plan, slot, &tangential, &tangent_error);
 
+  // the grip fingers carrying the object's motion this tick (composite, target active,
+  // manipulating); link_lean looks at each one's last link as it starts, and one that leans
+  // over its contact's tangent plane latches every grip finger until its manipulation ends
+  std::array<bool, kNumFingers> carries{};
+  bool leaned = false;
+  for (int i = 0; i < kNumFingers; ++i) {
+    const FingerAssignment& a = assignment[i];
+    carries[i] = a.law == PrimitiveKind::kComposite && object.active && a.manipulating;
+    leans_[i] = carries[i] && (was_carrying_[i] ? leans_[i]
+                                                : config_.link_lean && LinkLeans(frame, i));
+    was_carrying_[i] = carries[i];
+    leaned = leaned || leans_[i];
+  }
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     const FingerAssignment& a = assignment[i];
@@ -463,11 +485,11 @@ LocalOutput LocalManipulationController::Step(
     fo.law = a.law;
     const TactileReading& tac = frame.tactile[i];
     const double f_meas = tac.in_contact ? tac.force : 0.0;
-    // a grip finger carrying the object's motion; link_reaction latches while it does, from the
-    // link skin's touch on (this finger moves with the object), and clears when it stops
-    const bool moving = a.law == PrimitiveKind::kComposite && object.active && a.manipulating;
-    rigid_[i] =
-        moving && (rigid_[i] || (config_.link_reaction && frame.link_tactile[i].in_contact));
+    // link_reaction latches a carrying finger from its link skin's touch on, link_lean every
+    // one from the start (this finger moves with the object); both clear when it stops
+    const bool moving = carries[i];
+    rigid_[i] = moving && (rigid_[i] || leaned ||
+                           (config_.link_reaction && frame.link_tactile[i].in_contact));
 
     // force direction: planned through the centroid, else the normal estimate, else the last
     Vec3 u = direction_[i];

@@ -192,6 +192,23 @@ struct LocalControllerConfig {
   // (both keys for every finger: the Fig. 8 cylinder 0.0062 -> 0.0193 rad). Sensed only: the link
   // skin's contact flag. false: off.
   bool link_reaction = false;
+  // Link lean: the link reaction's latch taken before any touch, from the grasp as sensed.
+  // When a grip finger starts manipulating with its last link leaning over its contact's
+  // tangent plane (the distal joint d no farther from that plane than the tip centre c:
+  // (c - d)·n < 0, n the sensed normal into the object), every grip finger moves as if fixed to
+  // the object (link_reaction's law) until its manipulation ends. Why: the plane through the
+  // contact normal to n separates the pad from a convex object, so a link parallel to it keeps
+  // only the pad's margin over the link (R_tip - r_link, 2.5 mm on this hand) wherever the
+  // surface runs flat along the finger; eq. (2) then moves the tip with the object and leaves
+  // the distal joint where the posture pull keeps it, and the object turns into the link (F on
+  // the sharp box's edge: -0.3 mm at the grasp, its link touching at 0.14 rad, the run stuck at
+  // 0.228 rad RMS). A surface flat along the finger does not roll under the pad as eq. (2)
+  // assumes, so the grasp is carried as one rigid body: every finger, not only the leaning one
+  // (F and R alone, at the edge of their reach, cannot follow: 0.074 rad RMS, the links
+  // touching; all four: 0.0027). A finger pointing into the object keeps eq. (2) (at the grasp:
+  // the spheres +1.1..+3.8 mm, the Fig. 8 cylinder +0.8, the 8 mm rounded box +0.3). Sensed
+  // only: the tactile point, the joint angles, the hand's own kinematics. false: off.
+  bool link_lean = false;
   // The grip by friction feasibility (core/control/grip_solver.h): each grip contact's full
   // force vector from the LP (S1)-(S5) on the sensed normals, the resultant R above and the
   // load's moment (ô - c) x R about the contacts' centroid (ô the object centre estimate: the
@@ -428,6 +445,9 @@ class LocalManipulationController {
   // commanded, and the object's unexpected velocity v (EMA)
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};
   std::array<bool, kNumFingers> gripping_{};
+  bool LinkLeans(const SensorFrame& frame, int i) const;
+  // link_lean: the finger's last link leaned as it started carrying; it carried last tick
+  std::array<bool, kNumFingers> leans_{}, was_carrying_{};
   std::array<bool, kNumFingers> rigid_{};  // link_reaction's latch
   int grip_set_ = 0;  // bit i: finger i under the composite law (a grip role) last tick
   Vec3 velocity_ = Vec3::Zero();

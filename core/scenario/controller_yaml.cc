@@ -205,6 +205,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("rolling_motion", &l.rolling_motion, Range::Closed(0, 1));
   a.Visit("link_motion", &l.link_motion);
   a.Visit("link_reaction", &l.link_reaction);
+  a.Visit("link_lean", &l.link_lean);
   a.Visit("grip_solver", &l.grip_solver);
   a.Visit("grip_edges", &l.grip_edges, Range::Closed(3, 16));
   a.Visit("tangential_gain", &l.tangential_gain, Range::Closed(0, 1000));

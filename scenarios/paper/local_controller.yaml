@@ -36,6 +36,13 @@ controller:
   # into a finger's last link (F on the rounded box: grip error 0.213) no longer unloads its pad
   # (0.063); where no link touches (every paper scenario) nothing changes
   link_reaction: true
+  # a grip finger that starts manipulating with its last link leaning over its contact's
+  # tangent plane (the distal joint no farther from it than the tip centre: a surface flat
+  # along the finger, F and R on the sharp box's edges) carries the whole grasp as fixed to the
+  # object from the start (local_controller.h, link_lean): the sharp box stuck at 0.228 rad RMS
+  # -> 0.0027; every finger that points into its object (spheres, cylinders, the rounded box)
+  # keeps eq. (2)
+  link_lean: true
   # object pose estimate (core/control/pose_estimator.h): the rolling fingertips carry it
   # between vision frames; vision pulls the position back slowly (1 s: vision's noise is
   # position noise) and the orientation by a per-axis Kalman gain on the accuracy vision states

@@ -498,6 +498,95 @@ TEST(LinkReaction, ALinkTouchFixesThatFingerToTheObjectUntilItsManipulationEnds)
   EXPECT_GT((d_f - d_n).norm(), 1e-6);
 }
 
+// link_lean (local_controller.h): a grip finger that starts manipulating with its last link
+// leaning over its contact's tangent plane ((c - d)·n < 0) moves every grip finger as
+// rolling_motion 1 + link_motion would, from that tick until the manipulation ends; a finger
+// pointing into the object, or the key off, leaves the paper's eq. (2)
+TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheObject) {
+  const Finger fingers[2] = {kT, kM};
+  const SensorFrame base = PinchFrame();
+  const FingerJoints qt = HandModel::Slice(base.q, kT);
+  const Vec3 c = Hand().TipPosition(kT, qt);
+  const Vec3 d = Hand().Frames(kT, qt)[kJointsPerFinger - 1].translation();
+  const Vec3 along = (c - d).normalized();  // the last link, distal joint -> tip centre
+  const Vec3 n0 = base.tactile[Index(kT)].point - c;
+  const Vec3 side = (n0 - n0.dot(along) * along).normalized();  // across the last link
+  // the thumb's contact on its pad, the normal 0.1 rad behind (leaning) or ahead of the link
+  auto touching = [&](double tilt) {
+    SensorFrame f = base;
+    const Vec3 n = (std::cos(tilt) * side + std::sin(tilt) * along).normalized();
+    f.tactile[Index(kT)].point = c + Hand().tip_radius(kT) * n;
+    return f;
+  };
+  const SensorFrame leaning = touching(-0.1), pointing = touching(0.1);
+  ASSERT_LT((c - d).dot(leaning.tactile[Index(kT)].point - c), 0.0);
+  ASSERT_GT((c - d).dot(pointing.tactile[Index(kT)].point - c), 0.0);
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : fingers) {
+    a[Index(f)].law = PrimitiveKind::kComposite;
+    a[Index(f)].manipulating = true;
+  }
+  std::array<FingerAssignment, kNumFingers> holding = a;
+  for (Finger f : fingers) holding[Index(f)].manipulating = false;
+  auto make = [](bool lean, double k, bool link) {
+    LocalControllerConfig config;
+    config.normal_directions = true;
+    config.link_lean = lean;
+    config.rolling_motion = k;
+    config.link_motion = link;
+    config.position.rotation_gain = config.position.translation_gain = 0.0;
+    return std::make_unique<LocalManipulationController>(Hand(), config);
+  };
+  ObjectTarget object;
+  object.active = true;
+  object.estimate = object.previous = base.object.pose;
+  object.target = ObjectMotionProfile::Apply(base.object.pose, 0.003 * side.cross(along),
+                                             Vec3::Zero());
+  // the commands of both fingers and the joint targets of a run of frames
+  auto run = [&](LocalManipulationController& local,
+                 const std::vector<std::pair<const SensorFrame*, bool>>& ticks) {
+    local.Reset(base);
+    LocalOutput out;
+    for (const auto& [frame, manipulating] : ticks)
+      out = local.Step(*frame, object, manipulating ? a : holding);
+    return out;
+  };
+  auto same = [](const LocalOutput& x, const LocalOutput& y) {
+    return x.finger[Index(kT)].x_cmd == y.finger[Index(kT)].x_cmd &&
+           x.finger[Index(kM)].x_cmd == y.finger[Index(kM)].x_cmd && x.q_desired == y.q_desired;
+  };
+  auto lean = make(true, 0.0, false), fixed = make(false, 1.0, true), plain = make(false, 0, false);
+  auto off = make(false, 0.0, false);
+  // leaning at the start: both fingers (M points into the object) move as the fixed grasp
+  const LocalOutput l1 = run(*lean, {{&leaning, true}}), f1 = run(*fixed, {{&leaning, true}});
+  const LocalOutput n1 = run(*plain, {{&leaning, true}});
+  EXPECT_TRUE(same(l1, f1));
+  ASSERT_GT((f1.finger[Index(kT)].x_cmd - n1.finger[Index(kT)].x_cmd).norm(), 1e-6);
+  ASSERT_GT((f1.finger[Index(kM)].x_cmd - n1.finger[Index(kM)].x_cmd).norm(), 1e-6);
+  // the key off, or the thumb pointing into the object: eq. (2)
+  EXPECT_TRUE(same(run(*off, {{&leaning, true}}), n1));
+  EXPECT_TRUE(same(run(*lean, {{&pointing, true}}), run(*plain, {{&pointing, true}})));
+  // judged at the start: leaning later (the filtered normal has turned) does not latch,
+  // pointing later does not unlatch
+  std::vector<std::pair<const SensorFrame*, bool>> later = {{&pointing, true}};
+  later.insert(later.end(), 30, {&leaning, true});
+  EXPECT_TRUE(same(run(*lean, later), run(*plain, later)));
+  EXPECT_TRUE(same(run(*lean, {{&leaning, true}, {&pointing, true}}),
+                   run(*fixed, {{&leaning, true}, {&pointing, true}})));
+  // the manipulation ends (held while the filtered normal settles on the new contact): a new one
+  // that starts pointing into the object steps the thumb's command by eq. (2), not as the
+  // fixed grasp
+  std::vector<std::pair<const SensorFrame*, bool>> ended = {{&leaning, true}};
+  ended.insert(ended.end(), 30, {&pointing, false});
+  std::vector<std::pair<const SensorFrame*, bool>> again = ended;
+  again.emplace_back(&pointing, true);
+  auto last_step = [&](LocalManipulationController& local) -> Vec3 {
+    return run(local, again).finger[Index(kT)].x_cmd - run(local, ended).finger[Index(kT)].x_cmd;
+  };
+  EXPECT_LT((last_step(*lean) - last_step(*plain)).norm(), 1e-9);
+  EXPECT_GT((last_step(*fixed) - last_step(*plain)).norm(), 1e-6);
+}
+
 // a grip finger turning explorer: the set force ramps down from the grip force, and "settled"
 // is judged on the low-passed force, so a flickering 0.1 N reading still converges
 TEST(FingerHybridControl, RampsDownFromTheGripForceAndSettlesOnTheFilteredForce) {
