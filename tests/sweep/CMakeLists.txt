@@ -43,8 +43,9 @@ add_test(NAME local_axis_matrix
 set_tests_properties(local_axis_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE
   ENVIRONMENT "OBJECT_MATRIX=local_axis_matrix;KNOWN_OUT=_shape-(rounded_box|box_small)$")
 
-# the rounded boxes held with the link reaction (scenarios/sweeps/link_reaction_boxes.yaml; two
-# runs, seconds): F's distal link touches them at the rotation's peak
+# the boxes held with the link reaction and the link lean (scenarios/sweeps/
+# link_reaction_boxes.yaml; three runs, seconds): F's distal link touches the rounded boxes at
+# the rotation's peak; F's and R's last links lean over the sharp box's top edges at the grasp
 add_test(NAME link_reaction_boxes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
 set_tests_properties(link_reaction_boxes PROPERTIES LABELS "sweep" TIMEOUT 300
