@@ -465,15 +465,19 @@ LocalOutput LocalManipulationController::Step(
     TangentialErrors(frame, assignment, out.plan, slot, &tangential, &tangent_error);
 
   // the grip fingers carrying the object's motion this tick (composite, target active,
-  // manipulating); link_lean looks at each one's last link as it starts, and one that leans
-  // over its contact's tangent plane latches every grip finger until its manipulation ends
+  // manipulating); link_lean looks at each one's last link as the grasp starts carrying (no
+  // finger carried last tick; not a finger rejoining after a replan), and one that leans over
+  // its contact's tangent plane latches every grip finger until its manipulation ends
   std::array<bool, kNumFingers> carries{};
+  const bool grasp_starts =
+      std::none_of(was_carrying_.begin(), was_carrying_.end(), [](bool c) { return c; });
   bool leaned = false;
   for (int i = 0; i < kNumFingers; ++i) {
     const FingerAssignment& a = assignment[i];
     carries[i] = a.law == PrimitiveKind::kComposite && object.active && a.manipulating;
     leans_[i] = carries[i] && (was_carrying_[i] ? leans_[i]
-                                                : config_.link_lean && LinkLeans(frame, i));
+                                                : grasp_starts && config_.link_lean &&
+                                                      LinkLeans(frame, i));
     was_carrying_[i] = carries[i];
     leaned = leaned || leans_[i];
   }

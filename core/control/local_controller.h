@@ -193,8 +193,8 @@ struct LocalControllerConfig {
   // skin's contact flag. false: off.
   bool link_reaction = false;
   // Link lean: the link reaction's latch taken before any touch, from the grasp as sensed.
-  // When a grip finger starts manipulating with its last link leaning over its contact's
-  // tangent plane (the distal joint d no farther from that plane than the tip centre c:
+  // When the grasp starts carrying the object (no grip finger carried it the tick before) and a
+  // grip finger's last link leans over its contact's tangent plane (the distal joint d no farther from that plane than the tip centre c:
   // (c - d)·n < 0, n the sensed normal into the object), every grip finger moves as if fixed to
   // the object (link_reaction's law) until its manipulation ends. Why: the plane through the
   // contact normal to n separates the pad from a convex object, so a link parallel to it keeps
@@ -206,8 +206,11 @@ struct LocalControllerConfig {
   // assumes, so the grasp is carried as one rigid body: every finger, not only the leaning one
   // (F and R alone, at the edge of their reach, cannot follow: 0.074 rad RMS, the links
   // touching; all four: 0.0027). A finger pointing into the object keeps eq. (2) (at the grasp:
-  // the spheres +1.1..+3.8 mm, the Fig. 8 cylinder +0.8, the 8 mm rounded box +0.3). Sensed
-  // only: the tactile point, the joint angles, the hand's own kinematics. false: off.
+  // the spheres +1.1..+3.8 mm, the Fig. 8 cylinder +0.8, the 8 mm rounded box +0.3). A finger
+  // rejoining a carrying grasp (after a replan) is not judged: its lean then comes from the
+  // failure being recovered (-4.4 mm on the 6 mm rounded box lost about y; latching there
+  // turned three out-of-bounds rows of the axis matrix into drops). Sensed only: the tactile
+  // point, the joint angles, the hand's own kinematics. false: off.
   bool link_lean = false;
   // The grip by friction feasibility (core/control/grip_solver.h): each grip contact's full
   // force vector from the LP (S1)-(S5) on the sensed normals, the resultant R above and the

@@ -543,13 +543,25 @@ TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheOb
   object.target = ObjectMotionProfile::Apply(base.object.pose, 0.003 * side.cross(along),
                                              Vec3::Zero());
   // the commands of both fingers and the joint targets of a run of frames
-  auto run = [&](LocalManipulationController& local,
-                 const std::vector<std::pair<const SensorFrame*, bool>>& ticks) {
+  // M carries, the thumb holds (it joins later)
+  std::array<FingerAssignment, kNumFingers> m_only = a;
+  m_only[Index(kT)].manipulating = false;
+  auto run_with = [&](LocalManipulationController& local,
+                      const std::vector<std::pair<const SensorFrame*,
+                                                  const std::array<FingerAssignment, kNumFingers>*>>&
+                          ticks) {
     local.Reset(base);
     LocalOutput out;
-    for (const auto& [frame, manipulating] : ticks)
-      out = local.Step(*frame, object, manipulating ? a : holding);
+    for (const auto& [frame, assign] : ticks) out = local.Step(*frame, object, *assign);
     return out;
+  };
+  auto run = [&](LocalManipulationController& local,
+                 const std::vector<std::pair<const SensorFrame*, bool>>& ticks) {
+    std::vector<std::pair<const SensorFrame*, const std::array<FingerAssignment, kNumFingers>*>>
+        with;
+    for (const auto& [frame, manipulating] : ticks)
+      with.emplace_back(frame, manipulating ? &a : &holding);
+    return run_with(local, with);
   };
   auto same = [](const LocalOutput& x, const LocalOutput& y) {
     return x.finger[Index(kT)].x_cmd == y.finger[Index(kT)].x_cmd &&
@@ -573,6 +585,12 @@ TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheOb
   EXPECT_TRUE(same(run(*lean, later), run(*plain, later)));
   EXPECT_TRUE(same(run(*lean, {{&leaning, true}, {&pointing, true}}),
                    run(*fixed, {{&leaning, true}, {&pointing, true}})));
+  // a finger joining a grasp that already carries (a replan's) is not judged: the thumb leans
+  // from its first tick, joins M in the second, and moves by eq. (2)
+  const std::vector<std::pair<const SensorFrame*, const std::array<FingerAssignment, kNumFingers>*>>
+      joins = {{&leaning, &m_only}, {&leaning, &a}};
+  EXPECT_TRUE(same(run_with(*lean, joins), run_with(*plain, joins)));
+  EXPECT_FALSE(same(run_with(*fixed, joins), run_with(*plain, joins)));
   // the manipulation ends (held while the filtered normal settles on the new contact): a new one
   // that starts pointing into the object steps the thumb's command by eq. (2), not as the
   // fixed grasp
