@@ -28,7 +28,10 @@ SensorFrame GraspFrame() {
 }
 
 // range(0): 1 = the grip solver (LP, core/control/grip_solver.h), 2 = the solver with every key
-// the shipped controller file sets (the default tick since stop 22), range(1) its pyramid sides,
+// the shipped controller file sets (the default tick since stop 22; this grasp's last links
+// lean over their contacts' planes, so since stop 25 every grip finger here takes link_lean's
+// rigid path: a distal-joint target in each IK solve), 3 = the same keys with link_lean off (the
+// tick of a grasp that does not lean: every committed scenario), range(1) its pyramid sides,
 // range(2): 1 = the tangential force loop (core/control/servo_force.h, the hand's kp 2),
 // range(3): the per-finger force bound (core/control/finger_bound.h): 1 = share 1 (here above
 // every planned force: one bound per grip contact and tick), 2 = share 0.1 (every grip finger at
@@ -36,7 +39,7 @@ SensorFrame GraspFrame() {
 void BM_LocalControllerTick(benchmark::State& state) {
   LocalControllerConfig config;
   config.grip_solver = state.range(0) != 0;
-  if (state.range(0) == 2) {  // the keys scenarios/paper/local_controller.yaml sets (stop 22)
+  if (state.range(0) >= 2) {  // the keys scenarios/paper/local_controller.yaml sets (stop 22)
     config.load_floor = 0.5;
     config.stiffness_push = 1.0;
     config.servo_kp = 2.0;
@@ -46,6 +49,8 @@ void BM_LocalControllerTick(benchmark::State& state) {
     config.resultant_d = 20.0;
     config.uptake_time = 0.05;
     config.noise_deadband = 2.0;
+    config.link_reaction = true;  // stop 24: costs nothing until a link touches
+    config.link_lean = state.range(0) == 2;  // stop 25 (see above)
   }
   config.grip_edges = static_cast<int>(state.range(1));
   if (state.range(2) != 0) {
@@ -85,7 +90,8 @@ BENCHMARK(BM_LocalControllerTick)
     ->Args({1, 4, 0, 2})
     ->Args({1, 8, 0, 0})
     ->Args({1, 4, 1, 0})
-    ->Args({2, 4, 0, 0});
+    ->Args({2, 4, 0, 0})
+    ->Args({3, 4, 0, 0});
 
 // the grip solver alone: a 3-finger grasp of a 150 g sphere plus an explorer
 void BM_GripSolver(benchmark::State& state) {
