@@ -432,6 +432,29 @@ TEST(RollingMotion, TheTipCentreMovesWithTheObjectAndTheNormalTurnsWithIt) {
   EXPECT_LT((command(1.0, Vec3::Zero(), t) - command(0.0, Vec3::Zero(), t)).norm(), 1e-15);
 }
 
+// the controllers of the link-law tests: normal force directions, no pose feedback (the
+// commands then follow the feedforward motion only), the link keys as given
+std::unique_ptr<LocalManipulationController> LinkLawController(bool reaction, bool lean, double k,
+                                                               bool link) {
+  LocalControllerConfig config;
+  config.normal_directions = true;
+  config.link_reaction = reaction;
+  config.link_lean = lean;
+  config.rolling_motion = k;
+  config.link_motion = link;
+  config.position.rotation_gain = config.position.translation_gain = 0.0;
+  return std::make_unique<LocalManipulationController>(Hand(), config);
+}
+
+// a manipulation target turning the object at `pose` by the rotation vector `turn` each tick
+ObjectTarget TurningTarget(const Pose& pose, const Vec3& turn) {
+  ObjectTarget object;
+  object.active = true;
+  object.estimate = object.previous = pose;
+  object.target = ObjectMotionProfile::Apply(pose, turn, Vec3::Zero());
+  return object;
+}
+
 // link_reaction (local_controller.h): a manipulating grip finger whose link skin senses the
 // object moves from then on as rolling_motion 1 + link_motion would move it, until its
 // manipulation ends; without a link touch it moves as the paper's eq. (2) does
@@ -448,18 +471,9 @@ TEST(LinkReaction, ALinkTouchFixesThatFingerToTheObjectUntilItsManipulationEnds)
   const Vec3 c = Hand().TipPosition(kT, HandModel::Slice(frame.q, kT));
   const Vec3 across = (frame.tactile[Index(kT)].point - c).unitOrthogonal();
   auto make = [](bool reaction, double k, bool link) {
-    LocalControllerConfig config;
-    config.normal_directions = true;
-    config.link_reaction = reaction;
-    config.rolling_motion = k;
-    config.link_motion = link;
-    config.position.rotation_gain = config.position.translation_gain = 0.0;
-    return std::make_unique<LocalManipulationController>(Hand(), config);
+    return LinkLawController(reaction, false, k, link);
   };
-  ObjectTarget object;
-  object.active = true;
-  object.estimate = object.previous = frame.object.pose;
-  object.target = ObjectMotionProfile::Apply(frame.object.pose, 0.003 * across, Vec3::Zero());
+  const ObjectTarget object = TurningTarget(frame.object.pose, 0.003 * across);
   auto step = [&](LocalManipulationController& local, const SensorFrame& f,
                   const std::array<FingerAssignment, kNumFingers>& assign) {
     return local.Step(f, object, assign);
@@ -528,20 +542,8 @@ TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheOb
   }
   std::array<FingerAssignment, kNumFingers> holding = a;
   for (Finger f : fingers) holding[Index(f)].manipulating = false;
-  auto make = [](bool lean, double k, bool link) {
-    LocalControllerConfig config;
-    config.normal_directions = true;
-    config.link_lean = lean;
-    config.rolling_motion = k;
-    config.link_motion = link;
-    config.position.rotation_gain = config.position.translation_gain = 0.0;
-    return std::make_unique<LocalManipulationController>(Hand(), config);
-  };
-  ObjectTarget object;
-  object.active = true;
-  object.estimate = object.previous = base.object.pose;
-  object.target = ObjectMotionProfile::Apply(base.object.pose, 0.003 * side.cross(along),
-                                             Vec3::Zero());
+  auto make = [](bool lean, double k, bool link) { return LinkLawController(false, lean, k, link); };
+  const ObjectTarget object = TurningTarget(base.object.pose, 0.003 * side.cross(along));
   // the commands of both fingers and the joint targets of a run of frames
   // M carries, the thumb holds (it joins later)
   std::array<FingerAssignment, kNumFingers> m_only = a;
