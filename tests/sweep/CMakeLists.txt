@@ -43,6 +43,14 @@ add_test(NAME local_axis_matrix
 set_tests_properties(local_axis_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE
   ENVIRONMENT "OBJECT_MATRIX=local_axis_matrix;KNOWN_OUT=_shape-(rounded_box|box_small)$")
 
+# the sharp box's neighbours (scenarios/sweeps/local_box_matrix.yaml, 13 runs, ~30 s; beyond
+# issue 9's matrix): each side 2 mm off, the mass, the hold 1 mm off; the five rows out today
+# (docs/robustness.md) are listed, the eight in are asserted
+add_test(NAME local_box_matrix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args})
+set_tests_properties(local_box_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE
+  ENVIRONMENT "OBJECT_MATRIX=local_box_matrix;KNOWN_OUT=^(size-48x52x46|size-48x50x4[48]|mass-0.02|held-y\\+1mm)$")
+
 # the boxes held with the link reaction and the link lean (scenarios/sweeps/
 # link_reaction_boxes.yaml; three runs, seconds): F's distal link touches the rounded boxes at
 # the rotation's peak; F's and R's last links lean over the sharp box's top edges at the grasp

@@ -6,8 +6,9 @@
 #   tests/sweep/object_matrix_test.sh path/to/inhand SOURCE_DIR [-j N]
 # OBJECT_MATRIX=NAME: another sweep of the same task (scenarios/sweeps/NAME.yaml), same rows.
 # KNOWN_OUT=ERE: rows whose case name matches are printed ("known out", or "now in" once they
-# pass) but do not fail the test: for a matrix beyond issue 9's (local_axis_matrix), whose
-# out-of-bounds rows are stated in docs/robustness.md. Issue 9's own matrix never sets it.
+# pass) but do not fail the test: for a matrix beyond issue 9's (local_axis_matrix,
+# local_box_matrix), whose out-of-bounds rows are stated in docs/robustness.md. Issue 9's own
+# matrix never sets it.
 set -euo pipefail
 . "$(dirname "$0")/matrix_lib.sh"
 run_matrix "${OBJECT_MATRIX:-local_object_matrix}" "$@"
