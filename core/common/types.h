@@ -69,6 +69,9 @@ struct TactileReading {
   bool in_contact = false;
   Vec3 point = Vec3::Zero();  // contact point, palm frame [m]
   double force = 0.0;         // normal force magnitude [N]
+  // the accuracy the sensor states for its contact point (standard deviation per palm axis [m];
+  // zero: exact), as vision states its own (PoseEstimate)
+  double point_sigma = 0.0;
 };
 
 // one finger's link skin: the tactile sensing of the finger's links other than the fingertip pad

@@ -66,6 +66,14 @@ void LocalManipulationController::UpdateKinematics(const JointVector& q) {
   kinematics_valid_ = true;
 }
 
+double NormalFilterWeight(double normal_filter, double normal_rate, double point_sigma,
+                          double tip_radius, double dt) {
+  if (!(normal_rate > 0 && point_sigma > 0 && dt > 0 && tip_radius > 0)) return normal_filter;
+  const double q = std::pow(normal_rate * dt, 2);
+  const double r = std::pow(point_sigma / tip_radius, 2);
+  return std::min(normal_filter, (-q + std::sqrt(q * q + 4 * q * r)) / (2 * r));
+}
+
 // link_lean's test: the distal joint d no farther from the contact's tangent plane than the tip
 // centre c, i.e. (c - d)·n < 0 with n the sensed normal into the object
 bool LocalManipulationController::LinkLeans(const SensorFrame& frame, int i) const {
@@ -73,14 +81,15 @@ bool LocalManipulationController::LinkLeans(const SensorFrame& frame, int i) con
          (tip_[i] - frames_[i][kJointsPerFinger - 1].translation()).dot(normal_[i]) < 0.0;
 }
 
-void LocalManipulationController::UpdateContacts(const SensorFrame& frame) {
-  const double w = config_.normal_filter;
+void LocalManipulationController::UpdateContacts(const SensorFrame& frame, double dt) {
   UpdateKinematics(frame.q);
   for (Finger f : kAllFingers) {
     const int i = Index(f);
     tip_[i] = frames_[i][kJointsPerFinger].translation();
     const TactileReading& tac = frame.tactile[i];
     if (!tac.in_contact) continue;
+    const double w = NormalFilterWeight(config_.normal_filter, config_.normal_rate,
+                                        tac.point_sigma, model_.tip_radius(f), dt);
     contact_[i] = tac.point;
     contact_time_[i] = frame.t;
     // normal estimate from the hand's own geometry: the tip sphere touches the object where
@@ -397,7 +406,7 @@ LocalOutput LocalManipulationController::Step(
     if (assignment[i].law == PrimitiveKind::kComposite) grip_set |= 1 << i;
   if (grip_set_ & ~grip_set) estimator_.ForgetCarryBias();
   grip_set_ = grip_set;
-  UpdateContacts(frame);
+  UpdateContacts(frame, dt);
   UpdateVelocity(frame, assignment, dt);
   UpdateSlip(frame, dt);
 

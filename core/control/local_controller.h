@@ -120,6 +120,15 @@ struct LocalControllerConfig {
   // the sharp box stays out (/work/helpers/slip_findings.md).
   bool slip_relative = false;
   double normal_filter = 0.2;  // EMA weight of a new contact-normal sample per tick [-]
+  // The normal estimate under a noisy tactile point (the sensor states its accuracy σ,
+  // TactileReading::point_sigma): the EMA weight is at most the steady-state Kalman gain of a
+  // normal that turns on the pad as a random walk of normal_rate [rad/s] seen through samples
+  // of angular noise σ / R_tip (R_tip the pad radius): w = (-q + sqrt(q² + 4 q r)) / (2 r),
+  // q = (normal_rate dt)², r = (σ / R_tip)². Why: at σ 0.5 mm a sample's normal is off by 2.4°
+  // and the weight 0.2 passes most of it; the grip plan follows the noisy normals (the capsule
+  // along z never released, M's desired force 0.83-1.18 N) and the lean of a last link reads
+  // noise. Exact sensing (σ = 0) leaves normal_filter as it is. 0: off.
+  double normal_rate = 0.0;
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
   // with normal directions: tilt them inside the assumed friction cone (force.mu_min /
@@ -311,6 +320,13 @@ struct FingerAssignment {
   bool manipulating = false;  // the object motion moves this finger's contact
 };
 
+// The EMA weight of a new contact-normal sample (LocalControllerConfig::normal_rate): normal_filter,
+// or below it the steady-state Kalman gain of the normal's random walk (normal_rate dt per tick)
+// seen through a sample's angular noise point_sigma / tip_radius; normal_filter where the sensor
+// is exact (point_sigma 0) or normal_rate is 0.
+double NormalFilterWeight(double normal_filter, double normal_rate, double point_sigma,
+                          double tip_radius, double dt);
+
 struct ObjectTarget {
   bool active = false;
   Pose estimate = Pose::Identity();  // O
@@ -387,7 +403,7 @@ class LocalManipulationController {
   // kinematics pass per reading, shared by the estimator, the contacts, the slip detector and
   // the force channel (UpdateEstimate and Step see the same frame)
   void UpdateKinematics(const JointVector& q);
-  void UpdateContacts(const SensorFrame& frame);
+  void UpdateContacts(const SensorFrame& frame, double dt);
   void UpdateSlip(const SensorFrame& frame, double dt);
   void UpdateVelocity(const SensorFrame& frame,
                       const std::array<FingerAssignment, kNumFingers>& assignment, double dt);

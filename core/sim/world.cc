@@ -250,6 +250,7 @@ SensorFrame World::Sense(const GroundTruth& g) {
   for (int p = 0; p < kNumFingers; ++p) {
     const PadTruth& t = g.pads[p];
     TactileReading& r = s.tactile[p];
+    r.point_sigma = n.tactile_point_sigma;
     r.force = std::max(0.0, t.force + (t.contacts ? n.tactile_force_sigma * normal_(rng_) : 0.0));
     r.in_contact = t.contacts > 0 && r.force > scenario_.hand.tactile_threshold;
     if (r.in_contact) {

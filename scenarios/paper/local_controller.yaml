@@ -31,6 +31,11 @@ controller:
   # side fingers) and give the least torque about the thumb-middle axis
   min_force: 0.6
   explore_force: 0.1         # exploration finger's contact force [N]
+  # the contact-normal estimate under a noisy tactile point (core/control/local_controller.h,
+  # normal_rate): the EMA weight is the Kalman gain of a normal turning on the pad at 1 rad/s
+  # (five times the Fig. 8 task's peak rate) seen through the point accuracy the sensor states;
+  # at 0.5 mm the local matrix 27 -> 29 / 31 (2 rad/s: 28); exact sensing: no change
+  normal_rate: 1.0
   # a grip finger whose link skin touches the object while it manipulates moves with the
   # object from then on (core/control/local_controller.h, link_reaction): the object turning
   # into a finger's last link (F on the rounded box: grip error 0.213) no longer unloads its pad

@@ -512,6 +512,27 @@ TEST(LinkReaction, ALinkTouchFixesThatFingerToTheObjectUntilItsManipulationEnds)
   EXPECT_GT((d_f - d_n).norm(), 1e-6);
 }
 
+// normal_rate (local_controller.h): under a tactile point of stated accuracy σ the normal's EMA
+// weight is the steady-state Kalman gain of its random walk, at most normal_filter; exact
+// sensing (or normal_rate 0) keeps normal_filter
+TEST(NormalFilterWeight, IsTheSteadyKalmanGainOfTheNormalsWalkUnderTheStatedTactileNoise) {
+  const double R = 0.012, dt = 0.002;
+  EXPECT_EQ(NormalFilterWeight(0.2, 1.0, 0.0, R, dt), 0.2);     // exact sensing
+  EXPECT_EQ(NormalFilterWeight(0.2, 0.0, 0.0005, R, dt), 0.2);  // off
+  // 0.5 mm on a 12 mm pad (2.4 deg a sample), the normal turning 1 rad/s: about 0.047
+  const double w = NormalFilterWeight(0.2, 1.0, 0.0005, R, dt);
+  EXPECT_NEAR(w, 0.0468, 5e-4);
+  // the gain of a Kalman filter in steady state: the prior variance P- = w r / (1 - w) comes
+  // back after the update ((1 - w) P-) and one step of the walk (+ q)
+  const double q = std::pow(1.0 * dt, 2), r = std::pow(0.0005 / R, 2);
+  const double prior = w * r / (1 - w);
+  EXPECT_NEAR((1 - w) * prior + q, prior, 1e-15);
+  // more noise, less weight; a fast walk or tiny noise: no more than normal_filter
+  EXPECT_LT(NormalFilterWeight(0.2, 1.0, 0.001, R, dt), w);
+  EXPECT_EQ(NormalFilterWeight(0.2, 1000.0, 0.0005, R, dt), 0.2);
+  EXPECT_EQ(NormalFilterWeight(0.2, 1.0, 1e-9, R, dt), 0.2);
+}
+
 // link_lean (local_controller.h): a grip finger that starts manipulating with its last link
 // leaning over its contact's tangent plane ((c - d)·n < 0) moves every grip finger as
 // rolling_motion 1 + link_motion would, from that tick until the manipulation ends; a finger
