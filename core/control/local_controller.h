@@ -203,9 +203,10 @@ struct LocalControllerConfig {
   bool link_reaction = false;
   // Link lean: the link reaction's latch taken before any touch, from the grasp as sensed.
   // When the grasp starts carrying the object (no grip finger carried it the tick before) and a
-  // grip finger's last link leans over its contact's tangent plane (the distal joint d no farther from that plane than the tip centre c:
-  // (c - d)·n < 0, n the sensed normal into the object), every grip finger moves as if fixed to
-  // the object (link_reaction's law) until its manipulation ends. Why: the plane through the
+  // grip finger's last link leans over its contact's tangent plane (the distal joint d no
+  // farther from that plane than the tip centre c: (c - d)·n < 0, n the sensed normal into the
+  // object), every grip finger moves as if fixed to the object (link_reaction's law) until its
+  // manipulation ends. Why: the plane through the
   // contact normal to n separates the pad from a convex object, so a link parallel to it keeps
   // only the pad's margin over the link (R_tip - r_link, 2.5 mm on this hand) wherever the
   // surface runs flat along the finger; eq. (2) then moves the tip with the object and leaves
@@ -320,10 +321,10 @@ struct FingerAssignment {
   bool manipulating = false;  // the object motion moves this finger's contact
 };
 
-// The EMA weight of a new contact-normal sample (LocalControllerConfig::normal_rate): normal_filter,
-// or below it the steady-state Kalman gain of the normal's random walk (normal_rate dt per tick)
-// seen through a sample's angular noise point_sigma / tip_radius; normal_filter where the sensor
-// is exact (point_sigma 0) or normal_rate is 0.
+// The EMA weight of a new contact-normal sample (LocalControllerConfig::normal_rate):
+// normal_filter, or below it the steady-state Kalman gain of the normal's random walk
+// (normal_rate dt per tick) seen through a sample's angular noise point_sigma / tip_radius;
+// normal_filter where the sensor is exact (point_sigma 0) or normal_rate is 0.
 double NormalFilterWeight(double normal_filter, double normal_rate, double point_sigma,
                           double tip_radius, double dt);
 
@@ -405,6 +406,7 @@ class LocalManipulationController {
   void UpdateKinematics(const JointVector& q);
   void UpdateContacts(const SensorFrame& frame, double dt);
   void UpdateSlip(const SensorFrame& frame, double dt);
+  bool LinkLeans(const SensorFrame& frame, int i) const;  // link_lean's test (the .cc states it)
   void UpdateVelocity(const SensorFrame& frame,
                       const std::array<FingerAssignment, kNumFingers>& assignment, double dt);
   // the tangential loop's contacts and their errors (servo_force.h), this tick's plan
@@ -464,7 +466,6 @@ class LocalManipulationController {
   // commanded, and the object's unexpected velocity v (EMA)
   std::array<Vec3, kNumFingers> tip_last_{}, commanded_{};
   std::array<bool, kNumFingers> gripping_{};
-  bool LinkLeans(const SensorFrame& frame, int i) const;
   // link_lean: the finger's last link leaned as it started carrying; it carried last tick
   std::array<bool, kNumFingers> leans_{}, was_carrying_{};
   std::array<bool, kNumFingers> rigid_{};  // link_reaction's latch

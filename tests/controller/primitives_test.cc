@@ -556,23 +556,25 @@ TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheOb
   const SensorFrame leaning = touching(-0.1), pointing = touching(0.1);
   ASSERT_LT((c - d).dot(leaning.tactile[Index(kT)].point - c), 0.0);
   ASSERT_GT((c - d).dot(pointing.tactile[Index(kT)].point - c), 0.0);
-  std::array<FingerAssignment, kNumFingers> a{};
+  using Assignments = std::array<FingerAssignment, kNumFingers>;
+  Assignments a{};
   for (Finger f : fingers) {
     a[Index(f)].law = PrimitiveKind::kComposite;
     a[Index(f)].manipulating = true;
   }
-  std::array<FingerAssignment, kNumFingers> holding = a;
+  Assignments holding = a;
   for (Finger f : fingers) holding[Index(f)].manipulating = false;
-  auto make = [](bool lean, double k, bool link) { return LinkLawController(false, lean, k, link); };
+  auto make = [](bool lean, double k, bool link) {
+    return LinkLawController(false, lean, k, link);
+  };
   const ObjectTarget object = TurningTarget(base.object.pose, 0.003 * side.cross(along));
-  // the commands of both fingers and the joint targets of a run of frames
   // M carries, the thumb holds (it joins later)
-  std::array<FingerAssignment, kNumFingers> m_only = a;
+  Assignments m_only = a;
   m_only[Index(kT)].manipulating = false;
-  auto run_with = [&](LocalManipulationController& local,
-                      const std::vector<std::pair<const SensorFrame*,
-                                                  const std::array<FingerAssignment, kNumFingers>*>>&
-                          ticks) {
+  // the commands of both fingers and the joint targets after a run of frames, each with the
+  // fingers' assignments (run_with) or with all manipulating / all holding (run)
+  using Ticks = std::vector<std::pair<const SensorFrame*, const Assignments*>>;
+  auto run_with = [&](LocalManipulationController& local, const Ticks& ticks) {
     local.Reset(base);
     LocalOutput out;
     for (const auto& [frame, assign] : ticks) out = local.Step(*frame, object, *assign);
@@ -580,8 +582,7 @@ TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheOb
   };
   auto run = [&](LocalManipulationController& local,
                  const std::vector<std::pair<const SensorFrame*, bool>>& ticks) {
-    std::vector<std::pair<const SensorFrame*, const std::array<FingerAssignment, kNumFingers>*>>
-        with;
+    Ticks with;
     for (const auto& [frame, manipulating] : ticks)
       with.emplace_back(frame, manipulating ? &a : &holding);
     return run_with(local, with);
@@ -610,8 +611,7 @@ TEST(LinkLean, ALastLinkLeaningOverTheContactPlaneAtTheStartFixesTheGraspToTheOb
                    run(*fixed, {{&leaning, true}, {&pointing, true}})));
   // a finger joining a grasp that already carries (a replan's) is not judged: the thumb leans
   // from its first tick, joins M in the second, and moves by eq. (2)
-  const std::vector<std::pair<const SensorFrame*, const std::array<FingerAssignment, kNumFingers>*>>
-      joins = {{&leaning, &m_only}, {&leaning, &a}};
+  const Ticks joins = {{&leaning, &m_only}, {&leaning, &a}};
   EXPECT_TRUE(same(run_with(*lean, joins), run_with(*plain, joins)));
   EXPECT_FALSE(same(run_with(*fixed, joins), run_with(*plain, joins)));
   // the manipulation ends (held while the filtered normal settles on the new contact): a new one
