@@ -88,8 +88,8 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame, doubl
     tip_[i] = frames_[i][kJointsPerFinger].translation();
     const TactileReading& tac = frame.tactile[i];
     if (!tac.in_contact) continue;
-    const double w = NormalFilterWeight(config_.normal_filter, config_.normal_rate,
-                                        tac.point_sigma, model_.tip_radius(f), dt);
+    const double w = NormalFilterWeight(config_.normal_filter, config_.normal_rate, tac.point_sigma,
+                                        model_.tip_radius(f), dt);
     contact_[i] = tac.point;
     contact_time_[i] = frame.t;
     // normal estimate from the hand's own geometry: the tip sphere touches the object where
@@ -484,9 +484,9 @@ LocalOutput LocalManipulationController::Step(
   for (int i = 0; i < kNumFingers; ++i) {
     const FingerAssignment& a = assignment[i];
     carries[i] = a.law == PrimitiveKind::kComposite && object.active && a.manipulating;
-    leans_[i] = carries[i] && (was_carrying_[i] ? leans_[i]
-                                                : grasp_starts && config_.link_lean &&
-                                                      LinkLeans(frame, i));
+    leans_[i] =
+        carries[i] &&
+        (was_carrying_[i] ? leans_[i] : grasp_starts && config_.link_lean && LinkLeans(frame, i));
     was_carrying_[i] = carries[i];
     leaned = leaned || leans_[i];
   }

@@ -137,14 +137,7 @@ void HandModel::TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p,
 }
 
 TipJacobian HandModel::PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const {
-  const Chain& c = chains_[Index(f)];
-  TipJacobian J;
-  Pose x = Pose::Identity();
-  for (int j = 0; j < kJointsPerFinger; ++j) {
-    x = x * JointMotion(c.joints[j], q[j]);
-    J.col(j) = (x.linear() * c.joints[j].axis).cross(point - x.translation());
-  }
-  return J;
+  return PointJacobian(f, Frames(f, q), point);
 }
 
 TipJacobian HandModel::PointJacobian(Finger f, const LinkFrames& frames, const Vec3& point) const {

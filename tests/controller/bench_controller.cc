@@ -49,7 +49,7 @@ void BM_LocalControllerTick(benchmark::State& state) {
     config.resultant_d = 20.0;
     config.uptake_time = 0.05;
     config.noise_deadband = 2.0;
-    config.link_reaction = true;  // stop 24: costs nothing until a link touches
+    config.link_reaction = true;             // stop 24: costs nothing until a link touches
     config.link_lean = state.range(0) == 2;  // stop 25 (see above)
   }
   config.grip_edges = static_cast<int>(state.range(1));
