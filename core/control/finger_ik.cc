@@ -22,34 +22,41 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
   for (int it = 0; it < config_.max_iterations; ++it) {
     if (link_target != nullptr) {
       // one pass over the chain for the tip, the distal joint and both Jacobians
-      const HandModel::LinkFrames frames = model_->Frames(f, q);
-      p = frames[kJointsPerFinger].translation();
-      J = model_->Jacobian(f, frames);
-      d = frames[kJointsPerFinger - 1].translation();
-      Jd = model_->PointJacobian(f, frames, d);
+      model_->TipAndDistalJacobians(f, q, &p, &J, &d, &Jd);
     } else {
       model_->TipPositionAndJacobian(f, q, &p, &J);
     }
     const Vec3 e = target - p;
     out.residual = e.norm();
     if (out.residual < config_.tolerance) break;
-    // joints on a limit and pushed outwards leave the active set, then solve again
+    // joints on a limit and pushed outwards leave the active set, then solve again (while every
+    // joint is active the products with the active set's diagonal are skipped: exact, x 1.0)
     Eigen::Matrix<double, kJointsPerFinger, 1> active = FingerJoints::Ones();
+    bool all_active = true;
     FingerJoints dq;
     for (int pass = 0; pass < 2; ++pass) {
-      const TipJacobian Ja = J * active.asDiagonal();
+      TipJacobian Ja = J;
+      if (!all_active) Ja = J * active.asDiagonal();
       const Eigen::Matrix3d A = Ja * Ja.transpose() + lambda2 * Eigen::Matrix3d::Identity();
-      const Eigen::Matrix<double, kJointsPerFinger, 3> Jp =
-          Ja.transpose() * A.ldlt().solve(Eigen::Matrix3d::Identity());
+      // (J J^T + damping^2 I)^-1 column by column: the same bits as solve(Identity), without
+      // Eigen's blocked matrix-rhs kernels
+      const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+      Eigen::Matrix3d Ainv;
+      for (int k = 0; k < 3; ++k) Ainv.col(k) = ldlt.solve(Vec3::Unit(k));
+      const Eigen::Matrix<double, kJointsPerFinger, 3> Jp = Ja.transpose() * Ainv;
       const Eigen::Matrix4d N = Eigen::Matrix4d::Identity() - Jp * Ja;
       if (link_target != nullptr) {
         // the distal joint's error left after the tip's step, by the null-space motion that
         // moves it (damped least squares on Jd N)
-        const Eigen::Matrix4d NA = N * active.asDiagonal();
+        Eigen::Matrix4d NA = N;
+        if (!all_active) NA = N * active.asDiagonal();
         const TipJacobian JdN = Jd * NA;
-        const Vec3 ed = *link_target - d - Jd * (Jp * e);
+        const FingerJoints tip_step = Jp * e;
+        const Vec3 ed = *link_target - d - Jd * tip_step;
         const Eigen::Matrix3d B = JdN * JdN.transpose() + lambda2 * Eigen::Matrix3d::Identity();
-        dq = Jp * e + NA * (JdN.transpose() * B.ldlt().solve(ed));
+        dq = tip_step + NA * (JdN.transpose() * B.ldlt().solve(ed));
+      } else if (all_active) {
+        dq = Jp * e + N * (config_.null_gain * (posture - q));
       } else {
         dq = Jp * e + N * (active.asDiagonal() * (config_.null_gain * (posture - q)));
       }
@@ -62,14 +69,18 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
         }
       }
       if (!changed) break;
+      all_active = false;
     }
-    q = (q + active.asDiagonal() * dq).cwiseMax(lo).cwiseMin(hi);
+    q = all_active ? FingerJoints((q + dq).cwiseMax(lo).cwiseMin(hi))
+                   : FingerJoints((q + active.asDiagonal() * dq).cwiseMax(lo).cwiseMin(hi));
   }
   // bound the jump from the seed, then report where that leaves the tip
   const double step = config_.max_joint_step;
   q = start + (q - start).cwiseMax(-step).cwiseMin(step);
   out.q = q;
-  out.residual = (target - model_->TipPosition(f, q)).norm();
+  const HandModel::LinkFrames frames = model_->Frames(f, q);
+  out.residual = (target - frames[kJointsPerFinger].translation()).norm();
+  out.distal = frames[kJointsPerFinger - 1].translation();
   out.converged = out.residual <= config_.tolerance;
   return out;
 }

@@ -23,6 +23,7 @@ struct IkResult {
   FingerJoints q = FingerJoints::Zero();
   double residual = 0.0;  // [m]
   bool converged = false;
+  Vec3 distal = Vec3::Zero();  // the distal joint at q (FingerIk::DistalJoint(f, q)) [m]
 };
 
 class FingerIk {

@@ -40,6 +40,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   grip_set_ = 0;
   tip_point_valid_.fill(false);
   kinematics_valid_ = false;
+  distal_valid_.fill(false);
   slip_speed_.fill(0.0);
   slip_.fill(1.0);
   for (Finger f : kAllFingers) {
@@ -604,13 +605,18 @@ LocalOutput LocalManipulationController::Step(
       const bool link = (config_.link_motion || rigid_[i]) && moving;
       Vec3 link_target = Vec3::Zero();
       if (link) {
-        const Vec3 d = ik_.DistalJoint(f, HandModel::Slice(q_des_, f));
+        const FingerJoints q_cmd = HandModel::Slice(q_des_, f);
+        const Vec3 d = distal_valid_[i] && q_cmd == distal_q_[i] ? distal_[i]
+                                                                  : ik_.DistalJoint(f, q_cmd);
         link_target = d + PositionPlanner::Displacement(object.estimate, m_ff, d) +
                       PositionPlanner::Displacement(object.estimate, m_fb, d);
       }
       const IkResult r = ik_.Solve(f, s.x_cmd, HandModel::Slice(q_des_, f),
                                    HandModel::Slice(posture_, f), link ? &link_target : nullptr);
       HandModel::Place(f, r.q, &q_des_);
+      distal_q_[i] = r.q;
+      distal_[i] = r.distal;
+      distal_valid_[i] = true;
       fo.ik_residual = r.residual;
     }
     // the servo feedforward of the explorer's tangential motion (ServoModel); q_des_ stays

@@ -446,6 +446,11 @@ class LocalManipulationController {
 
   JointVector q_des_ = JointVector::Zero();
   JointVector posture_ = JointVector::Zero();
+  // the distal joint at q_des_'s finger slice distal_q_ (the last IK solve's, FingerIk's
+  // IkResult::distal), for the link target: no chain pass while the command is the IK's own
+  std::array<Vec3, kNumFingers> distal_{};
+  std::array<FingerJoints, kNumFingers> distal_q_{};
+  std::array<bool, kNumFingers> distal_valid_{};
   std::array<FingerLawState, kNumFingers> state_{};
   std::array<PrimitiveKind, kNumFingers> law_{};
   std::array<Vec3, kNumFingers> tip_{}, contact_{}, normal_{}, direction_{};

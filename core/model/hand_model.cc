@@ -136,6 +136,24 @@ void HandModel::TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p,
   for (int j = 0; j < kJointsPerFinger; ++j) J->col(j) = axis[j].cross(*p - at[j]);
 }
 
+void HandModel::TipAndDistalJacobians(Finger f, const FingerJoints& q, Vec3* p, TipJacobian* J,
+                                      Vec3* d, TipJacobian* Jd) const {
+  const Chain& c = chains_[Index(f)];
+  std::array<Vec3, kJointsPerFinger> axis, at;
+  Pose x = Pose::Identity();
+  for (int j = 0; j < kJointsPerFinger; ++j) {
+    x = x * JointMotion(c.joints[j], q[j]);
+    axis[j] = x.linear() * c.joints[j].axis;
+    at[j] = x.translation();
+  }
+  *p = (x * c.tip).translation();
+  *d = at[kJointsPerFinger - 1];
+  for (int j = 0; j < kJointsPerFinger; ++j) {
+    J->col(j) = axis[j].cross(*p - at[j]);
+    Jd->col(j) = axis[j].cross(*d - at[j]);
+  }
+}
+
 TipJacobian HandModel::PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const {
   return PointJacobian(f, Frames(f, q), point);
 }
