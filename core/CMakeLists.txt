@@ -7,6 +7,12 @@ target_include_directories(inhand_core PUBLIC ${INHAND_SOURCE_DIR})
 target_link_libraries(inhand_core PUBLIC Eigen3::Eigen PkgConfig::URDFDOM)
 target_compile_definitions(inhand_core PUBLIC
   INHAND_MODELS_DIR="${INHAND_SOURCE_DIR}/models")
+# the controller tick is small fixed-size Eigen algebra (the IK's chain passes and 3x3 solves,
+# four fingers, up to 8 iterations each): -O3 over the optimised builds' -O2 makes the tick
+# 0.85x (bench_controller, same run). Without -ffast-math and without FMA in the x86-64
+# baseline the arithmetic is the same: every trace stays bit for bit what -O2 gives (checked
+# on the 19 paper scenarios and the 93 runs of the four local sweeps)
+target_compile_options(inhand_core PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
 
 # inhand_trace: the trace (its column table, writer, reader, diff) and the ground-truth
 # evaluator (metrics), above the controller: the controller library does not contain them and

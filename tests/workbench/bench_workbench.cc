@@ -7,13 +7,29 @@
 // Counters: wall time per physics step of each, their ratio (target <= 1.5) and the real-time
 // factor. BM_WorkbenchMemory reports peak RSS after a short and a long run (the trace is
 // streamed, so it must not grow with the run's length).
+//
+// BM_ControllerOnSensorStream times the controller's tick on real sensor streams: the Fig. 8
+// task (scenarios/paper/fig8_object.yaml, the shipped local_controller.yaml) is run once through
+// the physics, untimed, keeping every SensorFrame the controller was given; a fresh controller
+// then steps through those frames. The controller is a deterministic function of its frames, so
+// a replay makes exactly the run's ticks (IK iterations, grip plans, link laws; checked: it
+// commands what the run did, bit for bit) without the physics on the clock. Two streams,
+// replayed alternately: the paper's sphere (a grasp that does not lean: the posture path) and
+// the local matrix's sharp box (48 x 50 x 46 mm; F and R lean at the grasp: link_lean's rigid
+// path). Counters: each one's median tick over the stream and over the manipulation (the ticks
+// with a desired motion), the slowest tick, and box / sphere. bench_controller's synthetic ticks
+// are the same laws on a grasp that drifts open loop into the joint limits, every IK solve
+// running to its iteration limit: the worst case.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <vector>
 
 #include "app/workbench.h"
+#include "core/sim/episode.h"
 #include "core/sim/scene_builder.h"
 #include "core/sim/world.h"
 #include "core/trace/trace_table.h"
@@ -103,10 +119,108 @@ void BM_Workbench(benchmark::State& state) {
   state.counters["real_time_factor"] = rtf;
 }
 
+// a Fig. 8 run through the physics, untimed: the frames its controller was given, whether each
+// tick had a desired motion, and what the controller commanded
+struct SensorStream {
+  inhand::scenario::Scenario scenario;
+  std::vector<inhand::SensorFrame> frames;
+  std::vector<bool> moving;
+  std::vector<inhand::JointVector> commanded;
+};
+
+SensorStream RecordStream(const std::vector<inhand::scenario::Override>& object) {
+  std::vector<inhand::scenario::Override> set = {{"outputs.figures", "false"}};
+  set.insert(set.end(), object.begin(), object.end());
+  SensorStream r{inhand::scenario::LoadScenario(
+                     std::string(INHAND_SOURCE_DIR) + "/scenarios/paper/fig8_object.yaml", set),
+                 {}, {}, {}};
+  const auto& s = r.scenario;
+  inhand::sim::World world(s, inhand::sim::BuildSceneXml(s));
+  inhand::sim::HumanRelease human(s.object.human);
+  auto controller = inhand::app::MakeController(s);
+  const int substeps = s.steps_per_control();
+  const long ticks = std::lround(s.duration / (substeps * s.physics.timestep));
+  for (long tick = 0; tick <= ticks && !controller->Done(); ++tick) {
+    const inhand::sim::GroundTruth truth = world.Truth();
+    r.frames.push_back(world.Sense(truth));
+    if (tick == 0) controller->Reset(r.frames.back());
+    const inhand::ControlCommand cmd = controller->Step(r.frames.back());
+    r.moving.push_back(cmd.motion_active);
+    r.commanded.push_back(cmd.q_desired);
+    world.SetJointTargets(cmd.q_desired);
+    human.Update(truth, cmd, &world);
+    world.Step(substeps);
+  }
+  return r;
+}
+
+struct ReplayTimes {
+  double mean = 0, mean_moving = 0, slowest = 0;  // [s]
+  bool same = true;  // the replay commanded what the run did, bit for bit
+};
+
+// a fresh controller through the recorded frames, each tick timed
+ReplayTimes Replay(const SensorStream& r) {
+  auto controller = inhand::app::MakeController(r.scenario);
+  controller->Reset(r.frames.front());
+  ReplayTimes out;
+  double total = 0, total_moving = 0;
+  long n_moving = 0;
+  for (size_t k = 0; k < r.frames.size(); ++k) {
+    const auto t0 = Clock::now();
+    const inhand::ControlCommand cmd = controller->Step(r.frames[k]);
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    out.same = out.same && cmd.q_desired == r.commanded[k];
+    total += dt;
+    out.slowest = std::max(out.slowest, dt);
+    if (r.moving[k]) {
+      total_moving += dt;
+      ++n_moving;
+    }
+  }
+  out.mean = total / r.frames.size();
+  out.mean_moving = total_moving / std::max(n_moving, 1L);
+  return out;
+}
+
+void BM_ControllerOnSensorStream(benchmark::State& state) {
+  const SensorStream sphere = RecordStream({});
+  const SensorStream box =
+      RecordStream({{"object.shape", "box"}, {"object.size", "[0.048, 0.05, 0.046]"}});
+  std::vector<double> sphere_ticks, box_ticks, sphere_moving, box_moving;
+  double sphere_slowest = 0, box_slowest = 0;
+  for (auto _ : state) {
+    // alternating, so that both streams see the same state of a shared, noisy machine
+    const ReplayTimes a = Replay(sphere), b = Replay(box);
+    if (!a.same || !b.same) {
+      state.SkipWithError("a replay's commands differ from its run's");
+      return;
+    }
+    sphere_ticks.push_back(a.mean);
+    box_ticks.push_back(b.mean);
+    sphere_moving.push_back(a.mean_moving);
+    box_moving.push_back(b.mean_moving);
+    sphere_slowest = std::max(sphere_slowest, a.slowest);
+    box_slowest = std::max(box_slowest, b.slowest);
+  }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["sphere_tick_us"] = median(sphere_ticks) * 1e6;
+  state.counters["box_tick_us"] = median(box_ticks) * 1e6;
+  state.counters["box_to_sphere"] = median(box_ticks) / median(sphere_ticks);
+  state.counters["sphere_manipulation_tick_us"] = median(sphere_moving) * 1e6;
+  state.counters["box_manipulation_tick_us"] = median(box_moving) * 1e6;
+  state.counters["sphere_slowest_tick_us"] = sphere_slowest * 1e6;
+  state.counters["box_slowest_tick_us"] = box_slowest * 1e6;
+}
+
 // first memory (a 15 s and a 60 s run: peak RSS must not grow with the run's length), then the
 // ratio to bare mj_step over a minute of simulated time
 BENCHMARK(BM_WorkbenchMemory)->Arg(15)->Arg(60)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Workbench)->Arg(60)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ControllerOnSensorStream)->Iterations(15)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
