@@ -17,7 +17,8 @@
 // replayed alternately: the paper's sphere (a grasp that does not lean: the posture path) and
 // the local matrix's sharp box (48 x 50 x 46 mm; F and R lean at the grasp: link_lean's rigid
 // path). Counters: each one's median tick over the stream and over the manipulation (the ticks
-// with a desired motion), the slowest tick, and box / sphere. bench_controller's synthetic ticks
+// with a desired motion), the slowest tick (each tick's fastest over the replays, so the
+// machine's hiccups are left out), and box / sphere. bench_controller's synthetic ticks
 // are the same laws on a grasp that drifts open loop into the joint limits, every IK solve
 // running to its iteration limit: the worst case.
 #include <benchmark/benchmark.h>
@@ -133,7 +134,9 @@ SensorStream RecordStream(const std::vector<inhand::scenario::Override>& object)
   set.insert(set.end(), object.begin(), object.end());
   SensorStream r{inhand::scenario::LoadScenario(
                      std::string(INHAND_SOURCE_DIR) + "/scenarios/paper/fig8_object.yaml", set),
-                 {}, {}, {}};
+                 {},
+                 {},
+                 {}};
   const auto& s = r.scenario;
   inhand::sim::World world(s, inhand::sim::BuildSceneXml(s));
   inhand::sim::HumanRelease human(s.object.human);
@@ -155,8 +158,9 @@ SensorStream RecordStream(const std::vector<inhand::scenario::Override>& object)
 }
 
 struct ReplayTimes {
-  double mean = 0, mean_moving = 0, slowest = 0;  // [s]
-  bool same = true;  // the replay commanded what the run did, bit for bit
+  double mean = 0, mean_moving = 0;  // [s]
+  std::vector<double> tick;          // [s] each tick's
+  bool same = true;                  // the replay commanded what the run did, bit for bit
 };
 
 // a fresh controller through the recorded frames, each tick timed
@@ -172,7 +176,7 @@ ReplayTimes Replay(const SensorStream& r) {
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     out.same = out.same && cmd.q_desired == r.commanded[k];
     total += dt;
-    out.slowest = std::max(out.slowest, dt);
+    out.tick.push_back(dt);
     if (r.moving[k]) {
       total_moving += dt;
       ++n_moving;
@@ -188,7 +192,9 @@ void BM_ControllerOnSensorStream(benchmark::State& state) {
   const SensorStream box =
       RecordStream({{"object.shape", "box"}, {"object.size", "[0.048, 0.05, 0.046]"}});
   std::vector<double> sphere_ticks, box_ticks, sphere_moving, box_moving;
-  double sphere_slowest = 0, box_slowest = 0;
+  // each tick's fastest over the replays: what the tick costs, without the machine's hiccups
+  std::vector<double> sphere_fastest(sphere.frames.size(), 1e9),
+      box_fastest(box.frames.size(), 1e9);
   for (auto _ : state) {
     // alternating, so that both streams see the same state of a shared, noisy machine
     const ReplayTimes a = Replay(sphere), b = Replay(box);
@@ -200,9 +206,12 @@ void BM_ControllerOnSensorStream(benchmark::State& state) {
     box_ticks.push_back(b.mean);
     sphere_moving.push_back(a.mean_moving);
     box_moving.push_back(b.mean_moving);
-    sphere_slowest = std::max(sphere_slowest, a.slowest);
-    box_slowest = std::max(box_slowest, b.slowest);
+    for (size_t k = 0; k < a.tick.size(); ++k)
+      sphere_fastest[k] = std::min(sphere_fastest[k], a.tick[k]);
+    for (size_t k = 0; k < b.tick.size(); ++k) box_fastest[k] = std::min(box_fastest[k], b.tick[k]);
   }
+  const double sphere_slowest = *std::max_element(sphere_fastest.begin(), sphere_fastest.end());
+  const double box_slowest = *std::max_element(box_fastest.begin(), box_fastest.end());
   const auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
