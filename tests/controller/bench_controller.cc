@@ -1,5 +1,9 @@
 // One control tick for four fingers: the local manipulation controller (planners, composite
 // laws, IK) and the whole task layer on top of it. Target: <= 20 us per tick.
+// The synthetic grasp's sensor frame never changes while the commands move, so the fingers
+// drift open loop until the thumb's tip target is 1 cm out of reach and every IK solve runs to
+// its iteration limit: the worst case of each law. bench_workbench's
+// BM_ControllerOnSensorStream times the same controller on the sensor streams of real runs.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
