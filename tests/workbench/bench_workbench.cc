@@ -4,9 +4,10 @@
 // (sensing with noise, the controller, trace writing, metrics), then replays the very same
 // physics as a bare mj_step loop on the exported scene: the joint targets the controller sent
 // and the human's release, read back from the trace, so both loops step the same contacts.
-// Counters: wall time per physics step of each, their ratio (target <= 1.5) and the real-time
-// factor. BM_WorkbenchMemory reports peak RSS after a short and a long run (the trace is
-// streamed, so it must not grow with the run's length).
+// Three rounds of both; counters: the medians of the wall time per physics step of each, of
+// their ratio (issue 9: <= 1.2; the lowest and highest round's too) and of the real-time factor.
+// BM_WorkbenchMemory reports peak RSS after a short and a long run (the trace is streamed, so it
+// must not grow with the run's length).
 //
 // BM_ControllerOnSensorStream times the controller's tick on real sensor streams: the Fig. 8
 // task (scenarios/paper/fig8_object.yaml, the shipped local_controller.yaml) is run once through
@@ -95,11 +96,19 @@ void BM_WorkbenchMemory(benchmark::State& state) {
   state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
+// the median of a few values
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 void BM_Workbench(benchmark::State& state) {
   const double duration = static_cast<double>(state.range(0));
   const auto s = HoldScenario(duration);
   const std::string out = (std::filesystem::temp_directory_path() / "inhand_bench_run").string();
-  double ours = 0, bare = 0, rtf = 0;
+  // each iteration times the run loop, then the bare replay of that run: a ratio per iteration,
+  // and the median of them (one pair read alone swings with this machine's state)
+  std::vector<double> ours, bare, ratio, rtf;
   for (auto _ : state) {
     inhand::app::RunOptions o;
     o.out_dir = out;
@@ -110,14 +119,17 @@ void BM_Workbench(benchmark::State& state) {
       state.SkipWithError(r.error.c_str());
       return;
     }
-    ours = r.wall_seconds / std::max<size_t>(r.steps, 1);
-    rtf = r.simulated_seconds / r.wall_seconds;
-    bare = BareReplay(s, out + "/trace.csv");
+    ours.push_back(r.wall_seconds / std::max<size_t>(r.steps, 1));
+    rtf.push_back(r.simulated_seconds / r.wall_seconds);
+    bare.push_back(BareReplay(s, out + "/trace.csv"));
+    ratio.push_back(ours.back() / bare.back());
   }
-  state.counters["ours_us_per_step"] = ours * 1e6;
-  state.counters["bare_us_per_step"] = bare * 1e6;
-  state.counters["ratio_to_bare_mj_step"] = ours / bare;
-  state.counters["real_time_factor"] = rtf;
+  state.counters["ours_us_per_step"] = Median(ours) * 1e6;
+  state.counters["bare_us_per_step"] = Median(bare) * 1e6;
+  state.counters["ratio_to_bare_mj_step"] = Median(ratio);
+  state.counters["ratio_min"] = *std::min_element(ratio.begin(), ratio.end());
+  state.counters["ratio_max"] = *std::max_element(ratio.begin(), ratio.end());
+  state.counters["real_time_factor"] = Median(rtf);
 }
 
 // a Fig. 8 run through the physics, untimed: the frames its controller was given, whether each
@@ -212,23 +224,19 @@ void BM_ControllerOnSensorStream(benchmark::State& state) {
   }
   const double sphere_slowest = *std::max_element(sphere_fastest.begin(), sphere_fastest.end());
   const double box_slowest = *std::max_element(box_fastest.begin(), box_fastest.end());
-  const auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  state.counters["sphere_tick_us"] = median(sphere_ticks) * 1e6;
-  state.counters["box_tick_us"] = median(box_ticks) * 1e6;
-  state.counters["box_to_sphere"] = median(box_ticks) / median(sphere_ticks);
-  state.counters["sphere_manipulation_tick_us"] = median(sphere_moving) * 1e6;
-  state.counters["box_manipulation_tick_us"] = median(box_moving) * 1e6;
+  state.counters["sphere_tick_us"] = Median(sphere_ticks) * 1e6;
+  state.counters["box_tick_us"] = Median(box_ticks) * 1e6;
+  state.counters["box_to_sphere"] = Median(box_ticks) / Median(sphere_ticks);
+  state.counters["sphere_manipulation_tick_us"] = Median(sphere_moving) * 1e6;
+  state.counters["box_manipulation_tick_us"] = Median(box_moving) * 1e6;
   state.counters["sphere_slowest_tick_us"] = sphere_slowest * 1e6;
   state.counters["box_slowest_tick_us"] = box_slowest * 1e6;
 }
 
 // first memory (a 15 s and a 60 s run: peak RSS must not grow with the run's length), then the
-// ratio to bare mj_step over a minute of simulated time
+// ratio to bare mj_step over a minute of simulated time, three times
 BENCHMARK(BM_WorkbenchMemory)->Arg(15)->Arg(60)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Workbench)->Arg(60)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Workbench)->Arg(60)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK(BM_ControllerOnSensorStream)->Iterations(15)->Unit(benchmark::kMillisecond);
 
 }  // namespace
