@@ -124,16 +124,7 @@ Vec3 HandModel::TipPosition(Finger f, const FingerJoints& q) const {
 
 void HandModel::TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p,
                                        TipJacobian* J) const {
-  const Chain& c = chains_[Index(f)];
-  std::array<Vec3, kJointsPerFinger> axis, at;
-  Pose x = Pose::Identity();
-  for (int j = 0; j < kJointsPerFinger; ++j) {
-    x = x * JointMotion(c.joints[j], q[j]);
-    axis[j] = x.linear() * c.joints[j].axis;
-    at[j] = x.translation();
-  }
-  *p = (x * c.tip).translation();
-  for (int j = 0; j < kJointsPerFinger; ++j) J->col(j) = axis[j].cross(*p - at[j]);
+  TipAndDistalJacobians(f, q, p, J, nullptr, nullptr);
 }
 
 void HandModel::TipAndDistalJacobians(Finger f, const FingerJoints& q, Vec3* p, TipJacobian* J,
@@ -147,11 +138,10 @@ void HandModel::TipAndDistalJacobians(Finger f, const FingerJoints& q, Vec3* p, 
     at[j] = x.translation();
   }
   *p = (x * c.tip).translation();
+  for (int j = 0; j < kJointsPerFinger; ++j) J->col(j) = axis[j].cross(*p - at[j]);
+  if (d == nullptr) return;
   *d = at[kJointsPerFinger - 1];
-  for (int j = 0; j < kJointsPerFinger; ++j) {
-    J->col(j) = axis[j].cross(*p - at[j]);
-    Jd->col(j) = axis[j].cross(*d - at[j]);
-  }
+  for (int j = 0; j < kJointsPerFinger; ++j) Jd->col(j) = axis[j].cross(*d - at[j]);
 }
 
 TipJacobian HandModel::PointJacobian(Finger f, const FingerJoints& q, const Vec3& point) const {

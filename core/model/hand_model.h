@@ -53,7 +53,7 @@ class HandModel {
   void TipPositionAndJacobian(Finger f, const FingerJoints& q, Vec3* p, TipJacobian* J) const;
   // the same, and the distal joint d (the last link's origin, Frames(f, q)[kJointsPerFinger - 1])
   // with its Jacobian d d / dq, in the same pass: bit for bit what Frames, Jacobian(frames) and
-  // PointJacobian(frames, d) give
+  // PointJacobian(frames, d) give (d and Jd may both be null: TipPositionAndJacobian)
   void TipAndDistalJacobians(Finger f, const FingerJoints& q, Vec3* p, TipJacobian* J, Vec3* d,
                              TipJacobian* Jd) const;
   // d point / dq of a point fixed to the tip link, given where it is at q (palm frame): a
