@@ -63,6 +63,27 @@ TEST(HandModel, FramesEndAtTheTip) {
   EXPECT_NEAR((fr[3].translation() - fr[4].translation()).norm(), 0.0267, 1e-12);
 }
 
+// the IK's one-pass kinematics (stop 26) replaced Frames + Jacobian + PointJacobian on the
+// link path and must give the very same numbers: the traces are compared byte for byte
+TEST(HandModel, OnePassTipAndDistalKinematicsAreTheFramesOnesBitForBit) {
+  for (Finger f : kAllFingers) {
+    for (const FingerJoints& q :
+         {FingerJoints(0.1, 0.4, 0.3, 0.2), FingerJoints(-0.2, 0.9, 1.1, 0.7),
+          FingerJoints(0.3, 0.05, 0.6, 1.0)}) {
+      Vec3 p, d, p2;
+      TipJacobian J, Jd, J2;
+      Hand().TipAndDistalJacobians(f, q, &p, &J, &d, &Jd);
+      const HandModel::LinkFrames fr = Hand().Frames(f, q);
+      EXPECT_TRUE(p == fr[kJointsPerFinger].translation()) << Letter(f);
+      EXPECT_TRUE(d == fr[kJointsPerFinger - 1].translation()) << Letter(f);
+      EXPECT_TRUE(J == Hand().Jacobian(f, fr)) << Letter(f);
+      EXPECT_TRUE(Jd == Hand().PointJacobian(f, fr, d)) << Letter(f);
+      Hand().TipPositionAndJacobian(f, q, &p2, &J2);
+      EXPECT_TRUE(p2 == p && J2 == J) << Letter(f);
+    }
+  }
+}
+
 TEST(HandModel, RejectsAHandWithoutTips) {
   const std::string xml = R"(<robot name="x"><link name="palm"/></robot>)";
   EXPECT_THROW(HandModel::FromUrdfString(xml, "x.urdf"), std::runtime_error);

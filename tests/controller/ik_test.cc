@@ -82,6 +82,27 @@ TEST(FingerIk, ALinkTargetPlacesTheDistalJointTheTipKeepsPriority) {
   EXPECT_GE(placed, total * 9 / 10) << placed << " of " << total;
 }
 
+// IkResult::distal is the distal joint at the solution (the controller reuses it as the next
+// tick's link-target base instead of another chain pass): exactly DistalJoint(f, q)
+TEST(FingerIk, TheResultCarriesTheDistalJointOfItsSolution) {
+  IkConfig c;  // the shipped ik block: 8 iterations, a 0.2 rad step bound
+  const FingerIk ik(Hand(), c);
+  std::mt19937 rng(11);
+  for (Finger f : kAllFingers) {
+    const FingerJoints lo = Hand().Lower(f), hi = Hand().Upper(f);
+    for (int trial = 0; trial < 20; ++trial) {
+      const FingerJoints q0 = RandomWithin(&rng, 0.8 * lo, 0.8 * hi);
+      const FingerJoints q1 = RandomWithin(&rng, 0.8 * lo, 0.8 * hi);
+      const Vec3 tip = Hand().TipPosition(f, q1);
+      const Vec3 link = ik.DistalJoint(f, q1);
+      for (const Vec3* l : {static_cast<const Vec3*>(nullptr), &link}) {
+        const IkResult r = ik.Solve(f, tip, q0, q0, l);
+        EXPECT_TRUE(r.distal == ik.DistalJoint(f, r.q)) << Letter(f) << " " << trial;
+      }
+    }
+  }
+}
+
 TEST(FingerIk, NeverLeavesJointLimits) {
   const FingerIk ik(Hand(), IkConfig{});
   std::mt19937 rng(5);
