@@ -55,10 +55,10 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
         const Vec3 ed = *link_target - d - Jd * tip_step;
         const Eigen::Matrix3d B = JdN * JdN.transpose() + lambda2 * Eigen::Matrix3d::Identity();
         dq = tip_step + NA * (JdN.transpose() * B.ldlt().solve(ed));
-      } else if (all_active) {
-        dq = Jp * e + N * (config_.null_gain * (posture - q));
       } else {
-        dq = Jp * e + N * (active.asDiagonal() * (config_.null_gain * (posture - q)));
+        FingerJoints pull = config_.null_gain * (posture - q);
+        if (!all_active) pull = active.asDiagonal() * pull;
+        dq = Jp * e + N * pull;
       }
       bool changed = false;
       for (int j = 0; j < kJointsPerFinger; ++j) {
@@ -71,8 +71,8 @@ IkResult FingerIk::Solve(Finger f, const Vec3& target, const FingerJoints& seed,
       if (!changed) break;
       all_active = false;
     }
-    q = all_active ? FingerJoints((q + dq).cwiseMax(lo).cwiseMin(hi))
-                   : FingerJoints((q + active.asDiagonal() * dq).cwiseMax(lo).cwiseMin(hi));
+    if (!all_active) dq = active.asDiagonal() * dq;
+    q = (q + dq).cwiseMax(lo).cwiseMin(hi);
   }
   // bound the jump from the seed, then report where that leaves the tip
   const double step = config_.max_joint_step;

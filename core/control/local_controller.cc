@@ -606,8 +606,8 @@ LocalOutput LocalManipulationController::Step(
       Vec3 link_target = Vec3::Zero();
       if (link) {
         const FingerJoints q_cmd = HandModel::Slice(q_des_, f);
-        const Vec3 d = distal_valid_[i] && q_cmd == distal_q_[i] ? distal_[i]
-                                                                  : ik_.DistalJoint(f, q_cmd);
+        const Vec3 d =
+            distal_valid_[i] && q_cmd == distal_q_[i] ? distal_[i] : ik_.DistalJoint(f, q_cmd);
         link_target = d + PositionPlanner::Displacement(object.estimate, m_ff, d) +
                       PositionPlanner::Displacement(object.estimate, m_fb, d);
       }
