@@ -38,6 +38,13 @@ class Checker : public YAML::EventHandler {
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const std::string path = Begin(mark, Kind::kAlias);
+    // yaml-cpp registers an anchor when its container opens, so an alias inside that container
+    // makes the loaded node contain itself: every walk over it would recurse without end
+    for (const Frame& open : stack_)
+      if (open.anchor == anchor && anchor != YAML::NullAnchor)
+        Fail(mark, path,
+             "an alias inside the node it refers to (its anchor is at line " +
+                 std::to_string(open.line) + "): the node would contain itself");
     const auto it = sizes_.find(anchor);
     const long size = it == sizes_.end() ? 1 : it->second;
     nodes_ += size - 1;  // Begin counted one
@@ -57,13 +64,13 @@ class Checker : public YAML::EventHandler {
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
     const std::string path = Begin(mark, Kind::kSequence);
-    Push(Kind::kSequence, path, anchor);
+    Push(Kind::kSequence, path, anchor, mark);
   }
   void OnSequenceEnd() override { End(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
     const std::string path = Begin(mark, Kind::kMap);
-    Push(Kind::kMap, path, anchor);
+    Push(Kind::kMap, path, anchor, mark);
   }
   void OnMapEnd() override { End(); }
 
@@ -73,6 +80,7 @@ class Checker : public YAML::EventHandler {
     Kind kind;
     std::string path;
     YAML::anchor_t anchor;
+    int line;                         // where the container began
     long first_node;                  // nodes_ when the container began
     bool want_key = true;             // a mapping: the next node is a key
     std::string key;                  // a mapping: the current key
@@ -114,11 +122,12 @@ class Checker : public YAML::EventHandler {
     return "";
   }
 
-  void Push(Kind kind, const std::string& path, YAML::anchor_t anchor) {
+  void Push(Kind kind, const std::string& path, YAML::anchor_t anchor, const YAML::Mark& mark) {
     Frame f;
     f.kind = kind;
     f.path = path;
     f.anchor = anchor;
+    f.line = LineOf(mark);
     f.first_node = nodes_;
     stack_.push_back(std::move(f));
   }

@@ -347,6 +347,26 @@ TEST(ScenarioBounds, ExponentialAliasesAreRefusedQuicklyInLittleMemory) {
       << "1: accepted, 3: setrlimit failed, 4: another exception (memory), 5: took >= 0.5 s";
 }
 
+// yaml-cpp registers an anchor when its container opens, so `&x {b: *x}` loads as a node that
+// contains itself; every walk over it then recursed until the stack ran out (the fuzzer found it)
+TEST(ScenarioBounds, AnAliasInsideItsOwnAnchorIsRefusedAtTheAlias) {
+  const std::string dir = testing::FreshDir("alias_cycle");
+  {
+    std::ofstream out(dir + "/map.yaml");
+    out << "name: cycle\nobject: &x\n  mass: 0.1\n  child: *x\n";
+  }
+  {
+    std::ofstream out(dir + "/list.yaml");
+    out << "name: cycle\ncameras:\n  - &x\n    - 1\n    - [*x]\n";
+  }
+  EXPECT_EQ(ErrorOf(dir + "/map.yaml"),
+            dir + "/map.yaml:4: object.child: an alias inside the node it refers to (its anchor "
+                  "is at line 2): the node would contain itself");
+  EXPECT_EQ(ErrorOf(dir + "/list.yaml"),
+            dir + "/list.yaml:5: cameras[0][1][0]: an alias inside the node it refers to (its "
+                  "anchor is at line 3): the node would contain itself");
+}
+
 TEST(ScenarioBounds, LargeFilesAreRefusedBeforeParsing) {
   const std::string dir = testing::FreshDir("large");
   {
