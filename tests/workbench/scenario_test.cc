@@ -360,11 +360,13 @@ TEST(ScenarioBounds, AnAliasInsideItsOwnAnchorIsRefusedAtTheAlias) {
     out << "name: cycle\ncameras:\n  - &x\n    - 1\n    - [*x]\n";
   }
   EXPECT_EQ(ErrorOf(dir + "/map.yaml"),
-            dir + "/map.yaml:4: object.child: an alias inside the node it refers to (its anchor "
-                  "is at line 2): the node would contain itself");
+            dir +
+                "/map.yaml:4: object.child: an alias inside the node it refers to (its anchor "
+                "is at line 2): the node would contain itself");
   EXPECT_EQ(ErrorOf(dir + "/list.yaml"),
-            dir + "/list.yaml:5: cameras[0][1][0]: an alias inside the node it refers to (its "
-                  "anchor is at line 3): the node would contain itself");
+            dir +
+                "/list.yaml:5: cameras[0][1][0]: an alias inside the node it refers to (its "
+                "anchor is at line 3): the node would contain itself");
 }
 
 TEST(ScenarioBounds, LargeFilesAreRefusedBeforeParsing) {
