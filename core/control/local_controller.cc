@@ -39,6 +39,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   was_carrying_.fill(false);
   grip_set_ = 0;
   tip_point_valid_.fill(false);
+  pad_point_valid_.fill(false);
   kinematics_valid_ = false;
   distal_valid_.fill(false);
   slip_speed_.fill(0.0);
@@ -67,12 +68,17 @@ void LocalManipulationController::UpdateKinematics(const JointVector& q) {
   kinematics_valid_ = true;
 }
 
+double PadWalkGain(double normal_rate, double point_sigma, double tip_radius, double dt) {
+  if (!(normal_rate > 0 && point_sigma > 0 && dt > 0 && tip_radius > 0)) return 1.0;
+  const double q = std::pow(normal_rate * dt, 2);
+  const double r = std::pow(point_sigma / tip_radius, 2);
+  return std::min(1.0, (-q + std::sqrt(q * q + 4 * q * r)) / (2 * r));
+}
+
 double NormalFilterWeight(double normal_filter, double normal_rate, double point_sigma,
                           double tip_radius, double dt) {
   if (!(normal_rate > 0 && point_sigma > 0 && dt > 0 && tip_radius > 0)) return normal_filter;
-  const double q = std::pow(normal_rate * dt, 2);
-  const double r = std::pow(point_sigma / tip_radius, 2);
-  return std::min(normal_filter, (-q + std::sqrt(q * q + 4 * q * r)) / (2 * r));
+  return std::min(normal_filter, PadWalkGain(normal_rate, point_sigma, tip_radius, dt));
 }
 
 // link_lean's test: the distal joint d no farther from the contact's tangent plane than the tip
@@ -88,10 +94,27 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame, doubl
     const int i = Index(f);
     tip_[i] = frames_[i][kJointsPerFinger].translation();
     const TactileReading& tac = frame.tactile[i];
-    if (!tac.in_contact) continue;
+    if (!tac.in_contact) {
+      pad_point_valid_[i] = false;
+      continue;
+    }
     const double w = NormalFilterWeight(config_.normal_filter, config_.normal_rate, tac.point_sigma,
                                         model_.tip_radius(f), dt);
-    contact_[i] = tac.point;
+    // the contact point: the sample where it is exact, else filtered on the pad (point_filter)
+    const double g = config_.point_filter ? PadWalkGain(config_.normal_rate, tac.point_sigma,
+                                                        model_.tip_radius(f), dt)
+                                          : 1.0;
+    if (g >= 1.0) {
+      contact_[i] = tac.point;
+      pad_point_valid_[i] = false;
+    } else {
+      const Pose& tip = frames_[i][kJointsPerFinger];
+      const Vec3 sample = tip.inverse() * tac.point;
+      pad_point_[i] =
+          pad_point_valid_[i] ? Vec3(pad_point_[i] + g * (sample - pad_point_[i])) : sample;
+      pad_point_valid_[i] = true;
+      contact_[i] = tip * pad_point_[i];
+    }
     contact_time_[i] = frame.t;
     // normal estimate from the hand's own geometry: the tip sphere touches the object where
     // both surfaces share a normal, so tip centre -> contact point points into the object
@@ -346,9 +369,9 @@ void LocalManipulationController::TangentialErrors(
     const Vec3 planned = plan.magnitude[k] / u.dot(n) * u;
     const Vec3 estimate =
         ServoContactForce(model_, f, HandModel::Slice(frame.q, f), HandModel::Slice(q_servo_, f),
-                          config_.servo.kp, tac.point);
+                          config_.servo.kp, contact_[i]);
     (*error)[i] = TangentialError(planned, estimate, n);
-    point[i] = tac.point;
+    point[i] = contact_[i];
     (*active)[i] = true;
   }
   RemoveTangentialWrench(config_.tangential_part, estimator_.pose().translation(), point, normal_,
@@ -549,7 +572,7 @@ LocalOutput LocalManipulationController::Step(
         Vec3 dp_ff = Vec3::Zero(), dp_fb = Vec3::Zero();
         if (moving) {
           // the moved point: the contact, or towards the tip centre (rolling_motion)
-          Vec3 p = tac.in_contact ? tac.point : tip_[i];
+          Vec3 p = tac.in_contact ? contact_[i] : tip_[i];
           const double k = rigid_[i] ? 1.0 : config_.rolling_motion;
           if (k > 0) p += k * (tip_[i] - p);
           dp_ff = PositionPlanner::Displacement(object.estimate, m_ff, p);

@@ -129,6 +129,16 @@ struct LocalControllerConfig {
   // along z never released, M's desired force 0.83-1.18 N) and the lean of a last link reads
   // noise. Exact sensing (σ = 0) leaves normal_filter as it is. 0: off.
   double normal_rate = 0.0;
+  // The contact point under the same noise (point_filter, with normal_rate > 0): the point the
+  // planners read (the grip's centroid and moments, the finger force bound, the tangential
+  // loop, the point the object motion moves) is the sample low-passed in the fingertip frame,
+  // where the contact moves only as the pad rolls on the object: the same random walk as the
+  // normal's (normal_rate R_tip dt per tick) seen through samples of noise σ, so the same gain
+  // (PadWalkGain), uncapped: 1 (the sample) where the sensor is exact. Why: at σ 0.5 mm the
+  // grip solver's plan follows the raw points; the capsule along z's desired thumb force jumps
+  // 1.5 -> 3.1 N from one tick to the next, the forces never all settle and it is never
+  // released.
+  bool point_filter = false;
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
   // with normal directions: tilt them inside the assumed friction cone (force.mu_min /
@@ -327,6 +337,11 @@ struct FingerAssignment {
 // normal_filter where the sensor is exact (point_sigma 0) or normal_rate is 0.
 double NormalFilterWeight(double normal_filter, double normal_rate, double point_sigma,
                           double tip_radius, double dt);
+// The steady-state Kalman gain of a contact that walks over the pad at normal_rate [rad/s]
+// (normal_rate tip_radius dt per tick) seen through samples of noise point_sigma:
+// (-q + sqrt(q² + 4 q r)) / (2 r), q = (normal_rate dt)², r = (point_sigma / tip_radius)²;
+// 1 where the sensor is exact or normal_rate is 0.
+double PadWalkGain(double normal_rate, double point_sigma, double tip_radius, double dt);
 
 struct ObjectTarget {
   bool active = false;
@@ -460,6 +475,9 @@ class LocalManipulationController {
   JointVector kinematics_q_ = JointVector::Zero();
   bool kinematics_valid_ = false;
   std::array<double, kNumFingers> contact_time_{};
+  // point_filter: the filtered contact point in the fingertip frame, and whether it has one
+  std::array<Vec3, kNumFingers> pad_point_{};
+  std::array<bool, kNumFingers> pad_point_valid_{};
   std::array<double, kNumFingers> planned_force_{};  // last plan's magnitude per finger [N]
   Vec3 resultant_integral_ = Vec3::Zero();
   Vec3 load_ = Vec3::Zero();  // the inferred load L

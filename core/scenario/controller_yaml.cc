@@ -198,6 +198,7 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("max_force", &l.force.max_force, Range::OpenClosed(0, 100));
   a.Visit("normal_filter", &l.normal_filter, Range::OpenClosed(0, 1));
   a.Visit("normal_rate", &l.normal_rate, Range::NonNegative());
+  a.Visit("point_filter", &l.point_filter);
   a.Enum("force_direction", &l.normal_directions, {{"centroid", false}, {"normal", true}});
   a.Visit("moment_balance", &l.balance_moments);
   a.Visit("load_balance", &l.balance_load);

@@ -36,6 +36,10 @@ controller:
   # (five times the Fig. 8 task's peak rate) seen through the point accuracy the sensor states;
   # at 0.5 mm the local matrix 27 -> 29 / 31 (2 rad/s: 28); exact sensing: no change
   normal_rate: 1.0
+  # the contact point the planners read, low-passed on the pad with the same gain
+  # (local_controller.h, point_filter): at 0.5 mm the local matrix 29 -> 31 / 31 (the capsule
+  # along z released, the box held); exact sensing: the sample itself, no change
+  point_filter: true
   # a grip finger whose link skin touches the object while it manipulates moves with the
   # object from then on (core/control/local_controller.h, link_reaction): the object turning
   # into a finger's last link (F on the rounded box: grip error 0.213) no longer unloads its pad

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "tests/controller/test_util.h"
 
@@ -531,6 +532,66 @@ TEST(NormalFilterWeight, IsTheSteadyKalmanGainOfTheNormalsWalkUnderTheStatedTact
   EXPECT_LT(NormalFilterWeight(0.2, 1.0, 0.001, R, dt), w);
   EXPECT_EQ(NormalFilterWeight(0.2, 1000.0, 0.0005, R, dt), 0.2);
   EXPECT_EQ(NormalFilterWeight(0.2, 1.0, 1e-9, R, dt), 0.2);
+}
+
+// point_filter (local_controller.h): under a tactile point of stated accuracy σ the contact
+// point the planners read is the sample low-passed on the pad with PadWalkGain; its scatter
+// about the true contact is that of a first-order filter, σ sqrt(g / (2 - g)) per axis. Exact
+// sensing, or the key off, reads the sample itself, bit for bit.
+TEST(PointFilter, TheContactPointUnderStatedTactileNoiseIsTheSampleLowPassedOnThePad) {
+  const double R = Hand().tip_radius(kT), dt = 0.002, sigma = 0.0005;
+  EXPECT_EQ(PadWalkGain(1.0, 0.0, R, dt), 1.0);    // exact sensing
+  EXPECT_EQ(PadWalkGain(0.0, sigma, R, dt), 1.0);  // normal_rate off
+  const double g = PadWalkGain(1.0, sigma, R, dt);
+  EXPECT_EQ(g, NormalFilterWeight(1.0, 1.0, sigma, R, dt));  // the normal's gain, uncapped
+  ASSERT_LT(g, 0.1);
+  const SensorFrame base = PinchFrame();
+  const Vec3 truth = base.tactile[Index(kT)].point;
+  std::array<FingerAssignment, kNumFingers> a{};
+  a[Index(kT)].law = a[Index(kM)].law = PrimitiveKind::kComposite;
+  ObjectTarget object;
+  object.active = true;
+  object.estimate = object.target = object.previous = base.object.pose;
+  // the thumb's contact point read by the planners after each tick, the thumb's samples
+  // drawn about the true point (seeded), with `stated` the accuracy the sensor states
+  auto run = [&](bool filter, double stated, std::vector<Vec3>* samples) {
+    LocalControllerConfig config;
+    config.normal_rate = 1.0;
+    config.point_filter = filter;
+    LocalManipulationController local(Hand(), config);
+    SensorFrame frame = base;
+    local.Reset(frame);
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, sigma);
+    std::vector<Vec3> read;
+    for (int k = 0; k < 1500; ++k) {
+      frame.t = k * dt;
+      frame.tactile[Index(kT)].point = truth + Vec3(noise(rng), noise(rng), noise(rng));
+      frame.tactile[Index(kT)].point_sigma = stated;
+      if (samples) samples->push_back(frame.tactile[Index(kT)].point);
+      local.Step(frame, object, a);
+      read.push_back(local.contact_point(kT));
+    }
+    return read;
+  };
+  std::vector<Vec3> samples;
+  const std::vector<Vec3> filtered = run(true, sigma, &samples);
+  const std::vector<Vec3> exact = run(true, 0.0, nullptr), off = run(false, sigma, nullptr);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    ASSERT_EQ(exact[k], samples[k]) << k;
+    ASSERT_EQ(off[k], samples[k]) << k;
+  }
+  // the scatter after the filter has settled (10 time constants) against the samples'
+  double sum = 0.0, raw = 0.0;
+  int n = 0;
+  for (std::size_t k = static_cast<std::size_t>(10 / g); k < filtered.size(); ++k, ++n) {
+    sum += (filtered[k] - truth).squaredNorm();
+    raw += (samples[k] - truth).squaredNorm();
+  }
+  const double rms = std::sqrt(sum / n), rms_raw = std::sqrt(raw / n);
+  EXPECT_NEAR(rms_raw, std::sqrt(3.0) * sigma, 0.1 * sigma);
+  EXPECT_NEAR(rms, std::sqrt(3.0) * sigma * std::sqrt(g / (2 - g)), 0.05 * sigma);
+  EXPECT_LT(rms, 0.25 * rms_raw);
 }
 
 // link_lean (local_controller.h): a grip finger that starts manipulating with its last link
