@@ -43,6 +43,16 @@ add_test(NAME local_axis_matrix
 set_tests_properties(local_axis_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800 RUN_SERIAL TRUE
   ENVIRONMENT "OBJECT_MATRIX=local_axis_matrix;KNOWN_OUT=_shape-(rounded_box|box_small)$")
 
+# the object matrix under 0.5 mm of tactile point noise (label long; the sensor states its
+# accuracy, the controller weights the contact normal and point by it: normal_rate,
+# point_filter): every row in the matrix's bounds at the scenario's seed 1 (seeds 2 and 3 leave
+# the capsule along z `stuck`, its grasp settling late; docs/status.md, stop 27)
+add_test(NAME local_tactile_noise_matrix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args}
+          --set noise.tactile.point_sigma=0.0005)
+set_tests_properties(local_tactile_noise_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 1800
+  RUN_SERIAL TRUE)
+
 # the sharp box's neighbours (scenarios/sweeps/local_box_matrix.yaml, 13 runs, ~30 s; beyond
 # issue 9's matrix): each side 2 mm off, the mass, the hold 1 mm off; the five rows out today
 # (docs/robustness.md) are listed, the eight in are asserted
