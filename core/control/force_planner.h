@@ -63,6 +63,8 @@ struct PlannedContact {
   double slip = 1.0;  // s_i >= 1: this contact slips, its minimum force and the level rise
   // >= 0: what this finger can press in its posture (finger_bound.h), below max_force [N]
   double max_force = -1.0;
+  double point_sigma = 0.0;  // how well `point` is known (the grip solver's moment band) [m]
+  double stick = 0.0;        // the grip solver's GripContact::stick [-]
 };
 
 struct ForcePlan {

@@ -68,7 +68,7 @@ Vec3 GripSolver::Centroid(const std::vector<GripContact>& contacts) {
 }
 
 GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const Vec3& resultant,
-                               const Vec3& moment, double level) const {
+                               const Vec3& moment, double level, double moment_band) const {
   const GripSolverConfig& k = config_;
   GripSolution out;
   const int n = static_cast<int>(contacts.size());
@@ -107,7 +107,10 @@ GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const V
   // contact min and max, level
   const int K = std::max(3, k.edges);
   const int nl = na * K, c_res = nl, c_con = c_res + 12, c_lev = c_con + 3 * na;
-  const int cols = c_lev + 2, rows = 6 + 2 * na + 1;
+  // with a moment band: per moment row a free pair m+ m- and the slack of m+ + m- <= band
+  const bool banded = moment_band > 0;
+  const int r_lev = 6 + 2 * na, c_band = c_lev + 2;
+  const int cols = c_band + (banded ? 9 : 0), rows = r_lev + 1 + (banded ? 3 : 0);
   RowMatrix T = RowMatrix::Zero(rows + 1, cols + 1);
   Eigen::VectorXd cost = Eigen::VectorXd::Zero(cols);
   std::vector<int> basis(rows);
@@ -123,10 +126,10 @@ GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const V
       edge[j] = normal[i] + k.mu * (std::cos(th) * t1 + std::sin(th) * t2);
       T.block<3, 1>(0, j) = edge[j];
       T.block<3, 1>(3, j) = arm.cross(edge[j]) / spread;
-      T(6 + 2 * a, j) = 1.0;      // min row
-      T(6 + 2 * a + 1, j) = 1.0;  // max row
-      T(rows - 1, j) = 1.0;       // level row
-      cost[j] = 1.0;              // each edge's normal part is 1
+      T(6 + 2 * a, j) = 1.0;              // min row
+      T(6 + 2 * a + 1, j) = 1.0;          // max row
+      T(r_lev, j) = 1.0;                  // level row
+      cost[j] = 1.0 - contacts[i].stick;  // each edge's normal part is 1
     }
     const double top = contacts[i].max_normal >= 0 ? std::min(cap, contacts[i].max_normal) : cap;
     double lo = contacts[i].min_force >= 0 ? contacts[i].min_force : k.min_force;
@@ -140,11 +143,19 @@ GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const V
     T(6 + 2 * a + 1, cols) = top;
     basis[6 + 2 * a + 1] = c_con + 3 * a + 2;
   }
-  T(rows - 1, c_lev) = -1.0;
-  T(rows - 1, c_lev + 1) = 1.0;
-  T(rows - 1, cols) = std::max(0.0, level) * na;
+  T(r_lev, c_lev) = -1.0;
+  T(r_lev, c_lev + 1) = 1.0;
+  T(r_lev, cols) = std::max(0.0, level) * na;
   cost[c_lev + 1] = k.penalty;
-  basis[rows - 1] = c_lev + 1;
+  basis[r_lev] = c_lev + 1;
+  for (int m = 0; banded && m < 3; ++m) {
+    const int r = r_lev + 1 + m, c0 = c_band + 3 * m;
+    T(3 + m, c0) = 1.0;  // m+ in the moment row (scaled like it, by 1/spread)
+    T(3 + m, c0 + 1) = -1.0;
+    T(r, c0) = T(r, c0 + 1) = T(r, c0 + 2) = 1.0;
+    T(r, cols) = moment_band / spread;
+    basis[r] = c0 + 2;
+  }
   Eigen::Matrix<double, 6, 1> b;
   b << r_left, m_left / spread;
   for (int r = 0; r < 6; ++r) {
@@ -178,7 +189,10 @@ GripSolution GripSolver::Solve(const std::vector<GripContact>& contacts, const V
   }
   out.residual_force = (sum - resultant).norm();
   out.residual_moment = (torque - moment).norm();
-  out.feasible = out.residual_force <= k.tolerance && out.residual_moment <= k.tolerance * spread &&
+  const Vec3 off = (torque - moment).cwiseAbs();
+  out.feasible = out.residual_force <= k.tolerance &&
+                 (banded ? off.maxCoeff() <= moment_band + k.tolerance * spread
+                         : out.residual_moment <= k.tolerance * spread) &&
                  lower_residual <= k.tolerance;
   return out;
 }

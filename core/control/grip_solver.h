@@ -32,6 +32,17 @@
 // feasible and a grasp that cannot balance R and M inside the cones gets the least-residual
 // forces and says so (`feasible` false, the plan's `saturated`) instead of running away.
 //
+// Contact points known only to σ_i (a noisy tactile point; the caller states it): the moment
+// any set of forces makes about c is then known only to ~Σ σ_i |f_i|, and near the edge of
+// the cones' feasibility (an opposing pair whose normals miss each other by the friction the
+// assumed μ allows: the thumb and M on a capsule's two caps) balancing the moment exactly
+// costs newtons of squeeze per 0.1 N mm: (S1)'s minimum swings between the level (the grasp
+// just infeasible, a residual left) and 2-3 times it (just feasible) from one tick to the next
+// as the points move by their noise, and the finger forces chase the swings. So the caller may
+// give a band b:
+//     |(Σ (p_i - c) x f_i - M)_k| <= b, k = x, y, z, at no cost                 (S2')
+// in place of (S2)'s moment rows (b = 0: (S2) exactly, the same LP as without the band).
+//
 // inputs: contacts (point, normal, set force), R, M, μ, bounds. outputs: per contact the force
 // vector and its normal part; the residual of (S2); feasible.
 #pragma once
@@ -59,6 +70,9 @@ struct GripContact {
   // >= 0: the most this finger's normal part may be (finger_bound.h: what it can press in its
   // posture); the config's cap of (S4) still applies [N]
   double max_normal = -1.0;
+  // (S1)'s cost of one newton of this contact's normal force is 1 - stick: a small stick
+  // (~0.01) keeps the force where it was among equally good plans [-]
+  double stick = 0.0;
 };
 
 struct GripSolution {
@@ -75,9 +89,10 @@ class GripSolver {
  public:
   explicit GripSolver(const GripSolverConfig& config = {}) : config_(config) {}
   // moment about the centroid of the adjustable contacts; level: g of (S5), the mean normal
-  // force the adjustable contacts keep at least [N]
+  // force the adjustable contacts keep at least [N]; moment_band: (S2)'s moment rows hold
+  // only to within this, per axis, at no cost (b of (S2'), below) [N m]
   GripSolution Solve(const std::vector<GripContact>& contacts, const Vec3& resultant,
-                     const Vec3& moment, double level = 0.0) const;
+                     const Vec3& moment, double level = 0.0, double moment_band = 0.0) const;
   const GripSolverConfig& config() const { return config_; }
   // the centroid of the adjustable contacts (no set force), about which Solve takes `moment`;
   // zero with none

@@ -40,6 +40,7 @@ void LocalManipulationController::Reset(const SensorFrame& frame) {
   grip_set_ = 0;
   tip_point_valid_.fill(false);
   pad_point_valid_.fill(false);
+  contact_sigma_.fill(0.0);
   kinematics_valid_ = false;
   distal_valid_.fill(false);
   slip_speed_.fill(0.0);
@@ -88,6 +89,17 @@ bool LocalManipulationController::LinkLeans(const SensorFrame& frame, int i) con
          (tip_[i] - frames_[i][kJointsPerFinger - 1].translation()).dot(normal_[i]) < 0.0;
 }
 
+double LocalManipulationController::PointGain(const SensorFrame& frame, int i, double dt) const {
+  return config_.point_filter ? PadWalkGain(config_.normal_rate, frame.tactile[i].point_sigma,
+                                            model_.tip_radius(static_cast<Finger>(i)), dt)
+                              : 1.0;
+}
+
+Vec3 LocalManipulationController::PadPoint(const SensorFrame& frame, int i, double g) const {
+  const Vec3 sample = frames_[i][kJointsPerFinger].inverse() * frame.tactile[i].point;
+  return pad_point_valid_[i] ? Vec3(pad_point_[i] + g * (sample - pad_point_[i])) : sample;
+}
+
 void LocalManipulationController::UpdateContacts(const SensorFrame& frame, double dt) {
   UpdateKinematics(frame.q);
   for (Finger f : kAllFingers) {
@@ -101,19 +113,15 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame, doubl
     const double w = NormalFilterWeight(config_.normal_filter, config_.normal_rate, tac.point_sigma,
                                         model_.tip_radius(f), dt);
     // the contact point: the sample where it is exact, else filtered on the pad (point_filter)
-    const double g = config_.point_filter ? PadWalkGain(config_.normal_rate, tac.point_sigma,
-                                                        model_.tip_radius(f), dt)
-                                          : 1.0;
+    const double g = PointGain(frame, i, dt);
+    contact_sigma_[i] = tac.point_sigma * (g < 1.0 ? std::sqrt(g / (2.0 - g)) : 1.0);
     if (g >= 1.0) {
       contact_[i] = tac.point;
       pad_point_valid_[i] = false;
     } else {
-      const Pose& tip = frames_[i][kJointsPerFinger];
-      const Vec3 sample = tip.inverse() * tac.point;
-      pad_point_[i] =
-          pad_point_valid_[i] ? Vec3(pad_point_[i] + g * (sample - pad_point_[i])) : sample;
+      pad_point_[i] = PadPoint(frame, i, g);
       pad_point_valid_[i] = true;
-      contact_[i] = tip * pad_point_[i];
+      contact_[i] = frames_[i][kJointsPerFinger] * pad_point_[i];
     }
     contact_time_[i] = frame.t;
     // normal estimate from the hand's own geometry: the tip sphere touches the object where
@@ -245,6 +253,9 @@ ForcePlan LocalManipulationController::PlanForces(
     if (a.law == PrimitiveKind::kHybrid || a.force >= 0) c.fixed_force = std::max(0.0, a.force);
     if (config_.normal_directions || config_.grip_solver) c.direction = normal_[i];
     c.slip = slip_[i];
+    c.point_sigma = contact_sigma_[i];
+    if (config_.grip_stick > 0 && contact_sigma_[i] > 0 && planned_force_[i] > 0)
+      c.stick = config_.grip_stick * std::min(1.0, planned_force_[i] / config_.force.max_force);
     force_bound_[i] = -1.0;
     if (config_.finger_bound > 0 && c.fixed_force < 0)
       c.max_force = force_bound_[i] = ForceBound(f, frame);
@@ -313,7 +324,7 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
       config_.load_floor > 0 ? std::pow(std::max(1.0, load_ratio_), config_.load_floor) : 1.0;
   std::vector<GripContact> grip(contacts.size());
   int adjustable = 0;
-  double slip = 0.0;
+  double slip = 0.0, sigma = 0.0;
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const PlannedContact& c = contacts[k];
     grip[k].point = c.point;
@@ -321,9 +332,11 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
     grip[k].fixed_force = c.fixed_force;
     grip[k].min_force = config_.force.min_force * std::max(c.slip, floor);
     grip[k].max_normal = c.max_force;
+    grip[k].stick = c.stick;
     if (c.fixed_force < 0) {
       ++adjustable;
       slip += c.slip;
+      sigma += c.point_sigma;
     }
   }
   if (adjustable < 2) return plan;
@@ -331,7 +344,8 @@ ForcePlan LocalManipulationController::SolveGrip(const std::vector<PlannedContac
   // the load acts at the object: its moment about the centroid the solver balances about
   const Vec3 moment = (estimator_.pose().translation() - plan.centroid).cross(resultant);
   plan.grip_level = config_.force.grip_force * slip / adjustable;
-  const GripSolution s = grip_solver_.Solve(grip, resultant, moment, plan.grip_level);
+  const double band = config_.moment_band ? plan.grip_level * sigma : 0.0;
+  const GripSolution s = grip_solver_.Solve(grip, resultant, moment, plan.grip_level, band);
   plan.direction.resize(contacts.size());
   plan.magnitude.resize(contacts.size());
   plan.friction_load = resultant;

@@ -139,6 +139,22 @@ struct LocalControllerConfig {
   // 1.5 -> 3.1 N from one tick to the next, the forces never all settle and it is never
   // released.
   bool point_filter = false;
+  // The grip solver's moment under uncertain contact points (moment_band; grip_solver.h, S2'):
+  // the moment rows hold to within b = g Σ σ_i (g the grip level, σ_i how well contact i's point
+  // is known: the stated tactile accuracy, through the point filter's σ sqrt(k / (2 - k)) where
+  // it filters with gain k), not exactly. Why: on the capsule along z under 0.5 mm of noise the
+  // plan swings between the level and 2-3 times it as the points move by their noise (T's
+  // desired force 1.5 <-> 3.5 N from one tick to the next), so the grasp's forces settle late or
+  // never. Exact sensing: b = 0, the LP as before.
+  bool moment_band = false;
+  // ... and among equally good plans (GripSolverConfig's (S1) has many optima where the grasp
+  // can put the extra force over its floors on any of several fingers) the one that keeps it
+  // where the last plan put it: contact i's cost per newton is 1 - grip_stick f_i / max_force
+  // (f_i its last planned force; GripContact::stick). Why: under 0.5 mm of noise the extra
+  // 0.3 N of an ellipsoid's grasp hopped between F, M and R from one tick to the next, no
+  // finger's force settled and the grasp never released. A tie-breaker, far below the cost of
+  // a newton (0.01); like moment_band only where the contact points are uncertain. 0: off.
+  double grip_stick = 0.0;
   // grip forces towards the contact centroid (the paper) or along the contact-normal estimate
   bool normal_directions = false;
   // with normal directions: tilt them inside the assumed friction cone (force.mu_min /
@@ -420,6 +436,10 @@ class LocalManipulationController {
   // the force channel (UpdateEstimate and Step see the same frame)
   void UpdateKinematics(const JointVector& q);
   void UpdateContacts(const SensorFrame& frame, double dt);
+  // point_filter: the gain for finger i's sample this tick (1: the sample itself), and the
+  // filtered point on the pad (fingertip frame) after this tick's sample with that gain
+  double PointGain(const SensorFrame& frame, int i, double dt) const;
+  Vec3 PadPoint(const SensorFrame& frame, int i, double g) const;
   void UpdateSlip(const SensorFrame& frame, double dt);
   bool LinkLeans(const SensorFrame& frame, int i) const;  // link_lean's test (the .cc states it)
   void UpdateVelocity(const SensorFrame& frame,
@@ -478,6 +498,7 @@ class LocalManipulationController {
   // point_filter: the filtered contact point in the fingertip frame, and whether it has one
   std::array<Vec3, kNumFingers> pad_point_{};
   std::array<bool, kNumFingers> pad_point_valid_{};
+  std::array<double, kNumFingers> contact_sigma_{};  // how well contact_ is known [m]
   std::array<double, kNumFingers> planned_force_{};  // last plan's magnitude per finger [N]
   Vec3 resultant_integral_ = Vec3::Zero();
   Vec3 load_ = Vec3::Zero();  // the inferred load L

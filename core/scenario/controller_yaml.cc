@@ -199,6 +199,8 @@ void VisitManipulation(Archive& a, ManipulationConfig* c) {
   a.Visit("normal_filter", &l.normal_filter, Range::OpenClosed(0, 1));
   a.Visit("normal_rate", &l.normal_rate, Range::NonNegative());
   a.Visit("point_filter", &l.point_filter);
+  a.Visit("moment_band", &l.moment_band);
+  a.Visit("grip_stick", &l.grip_stick, Range::Closed(0, 0.5));
   a.Enum("force_direction", &l.normal_directions, {{"centroid", false}, {"normal", true}});
   a.Visit("moment_balance", &l.balance_moments);
   a.Visit("load_balance", &l.balance_load);

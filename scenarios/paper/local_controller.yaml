@@ -40,6 +40,13 @@ controller:
   # (local_controller.h, point_filter): at 0.5 mm the local matrix 29 -> 31 / 31 (the capsule
   # along z released, the box held); exact sensing: the sample itself, no change
   point_filter: true
+  # where the points are uncertain the grip solver balances the moment only to within what
+  # they tell (moment_band) and keeps the extra force where it was among equally good plans
+  # (grip_stick, a tie-breaker; both in local_controller.h): the plan stops swinging with the
+  # noise. At 0.5 mm the local matrix over seeds 1-3 92 / 93 rows (91 with the filter alone);
+  # exact sensing: no change
+  moment_band: true
+  grip_stick: 0.01
   # a grip finger whose link skin touches the object while it manipulates moves with the
   # object from then on (core/control/local_controller.h, link_reaction): the object turning
   # into a finger's last link (F on the rounded box: grip error 0.213) no longer unloads its pad

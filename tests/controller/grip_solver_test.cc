@@ -134,5 +134,58 @@ TEST(GripSolver, AFixedContactPressesAlongItsNormalAndIsBalanced) {
   EXPECT_LT(moment.norm(), 1e-8);
 }
 
+// (S2'): asked for a moment about the grasp's normal that only friction can give (the sphere's
+// spin, 10 mN m: more than the cones carry at the level), the solver squeezes above its level to
+// balance it exactly; with a band at least that large it leaves the moment to the band and keeps
+// the level. A zero band is (S2) itself: the same solution, bit for bit.
+TEST(GripSolver, AMomentBandLeavesAMomentWithinItUnbalancedAtTheLevel) {
+  const GripSolver solver({.mu = 0.4 / 1.5, .edges = 4, .min_force = 0.3, .max_force = 4.0});
+  std::vector<GripContact> c = ThreeFingerGrasp();
+  c.push_back(OnSphere(Vec3(-0.3, 0.0, 1.0)));
+  const Vec3 spin = 0.01 * (c[0].point - kCentre).normalized();
+  const double level = 0.5, least = level * 4;
+  auto total = [](const GripSolution& s) {
+    double t = 0.0;
+    for (double nu : s.normal) t += nu;
+    return t;
+  };
+  const GripSolution exact = solver.Solve(c, Vec3::Zero(), spin, level);
+  ASSERT_TRUE(exact.feasible);
+  EXPECT_LT(exact.residual_moment, 1e-9);
+  EXPECT_GT(total(exact), 1.5 * least);
+  const GripSolution banded = solver.Solve(c, Vec3::Zero(), spin, level, 0.0101);
+  EXPECT_TRUE(banded.feasible);
+  EXPECT_NEAR(total(banded), least, 1e-9);
+  EXPECT_LT(banded.residual_force, 1e-9);
+  EXPECT_LE(banded.residual_moment, 0.0101 * std::sqrt(3.0));
+  // half the band: half the moment is balanced, for less squeeze than the exact balance
+  const GripSolution half = solver.Solve(c, Vec3::Zero(), spin, level, 0.005);
+  EXPECT_TRUE(half.feasible);
+  EXPECT_GT(total(half), least + 1e-6);
+  EXPECT_LT(total(half), total(exact) - 1e-6);
+  const GripSolution zero = solver.Solve(c, Vec3::Zero(), spin, level, 0.0);
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(zero.force[i], exact.force[i]) << i;
+}
+
+// GripContact::stick: where the plan's extra force (a 1 N resultant along the grasp's symmetry
+// plane, a sideways load F and R can take alike) may go to either of two mirror-image contacts
+// at the same cost, a small stick on one sends it there; the total is unchanged
+TEST(GripSolver, AStickBreaksATieBetweenEquallyGoodPlansTowardsTheStickingContact) {
+  const GripSolver solver({.mu = 0.4 / 1.5, .edges = 4, .min_force = 0.3, .max_force = 4.0});
+  const std::vector<GripContact> base = ThreeFingerGrasp();
+  auto solve = [&](int sticking) {
+    std::vector<GripContact> c = base;
+    if (sticking >= 0) c[sticking].stick = 0.01;
+    return solver.Solve(c, Vec3::Zero(), Vec3::Zero(), 1.0);
+  };
+  const GripSolution f = solve(1), r = solve(2), none = solve(-1);
+  ASSERT_TRUE(f.feasible && r.feasible && none.feasible);
+  auto total = [](const GripSolution& s) { return s.normal[0] + s.normal[1] + s.normal[2]; };
+  EXPECT_NEAR(total(f), total(none), 1e-9);
+  EXPECT_NEAR(total(r), total(none), 1e-9);
+  EXPECT_GT(f.normal[1], r.normal[1] + 0.05);
+  EXPECT_GT(r.normal[2], f.normal[2] + 0.05);
+}
+
 }  // namespace
 }  // namespace inhand

@@ -594,6 +594,40 @@ TEST(PointFilter, TheContactPointUnderStatedTactileNoiseIsTheSampleLowPassedOnTh
   EXPECT_LT(rms, 0.25 * rms_raw);
 }
 
+// the laws for uncertain contact points (point_filter, moment_band, grip_stick) act only
+// where the sensor states an accuracy: under exact sensing a grip-solver grasp turning its
+// object commands the same joints, bit for bit, with them on or off; stated, they change it
+TEST(PointNoiseLaws, UnderExactSensingTheyChangeNothing) {
+  const SensorFrame base = PinchFrame();
+  std::array<FingerAssignment, kNumFingers> a{};
+  for (Finger f : {kT, kM}) {
+    a[Index(f)].law = PrimitiveKind::kComposite;
+    a[Index(f)].manipulating = true;
+  }
+  const ObjectTarget object = TurningTarget(base.object.pose, Vec3(0.002, 0, 0));
+  auto run = [&](bool laws, double stated) {
+    LocalControllerConfig config;
+    config.grip_solver = config.normal_directions = true;
+    config.normal_rate = 1.0;
+    config.point_filter = config.moment_band = laws;
+    config.grip_stick = laws ? 0.01 : 0.0;
+    LocalManipulationController local(Hand(), config);
+    SensorFrame frame = base;
+    local.Reset(frame);
+    std::vector<JointVector> q;
+    for (int k = 0; k < 200; ++k) {
+      frame.t = k * 0.002;
+      for (Finger f : {kT, kM}) frame.tactile[Index(f)].point_sigma = stated;
+      q.push_back(local.Step(frame, object, a).q_desired);
+    }
+    return q;
+  };
+  const auto on = run(true, 0.0), off = run(false, 0.0);
+  for (std::size_t k = 0; k < on.size(); ++k) ASSERT_EQ(on[k], off[k]) << k;
+  const auto stated_on = run(true, 0.0005), stated_off = run(false, 0.0005);
+  EXPECT_NE(stated_on.back(), stated_off.back());
+}
+
 // link_lean (local_controller.h): a grip finger that starts manipulating with its last link
 // leaning over its contact's tangent plane ((c - d)·n < 0) moves every grip finger as
 // rolling_motion 1 + link_motion would, from that tick until the manipulation ends; a finger

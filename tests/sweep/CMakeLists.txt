@@ -44,9 +44,9 @@ set_tests_properties(local_axis_matrix PROPERTIES LABELS "long;sweep" TIMEOUT 18
   ENVIRONMENT "OBJECT_MATRIX=local_axis_matrix;KNOWN_OUT=_shape-(rounded_box|box_small)$")
 
 # the object matrix under 0.5 mm of tactile point noise (label long; the sensor states its
-# accuracy, the controller weights the contact normal and point by it: normal_rate,
-# point_filter): every row in the matrix's bounds at the scenario's seed 1 (seeds 2 and 3 leave
-# the capsule along z `stuck`, its grasp settling late; docs/status.md, stop 27)
+# accuracy, the controller weights the contact normal and point by it and plans the grip for
+# it: normal_rate, point_filter, moment_band, grip_stick): every row in the matrix's bounds at
+# the scenario's seed 1 (seed 2 too; seed 3 leaves the sharp box out: docs/status.md, stop 27)
 add_test(NAME local_tactile_noise_matrix
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_matrix_test.sh ${sweep_args}
           --set noise.tactile.point_sigma=0.0005)
