@@ -27,6 +27,11 @@ controller:
   force_regularization: 0.01
   min_force: 0.6             # [N]; 0.4: M or F loses contact in S2/S4 under 0.5 cm noise
   explore_force: 0.1         # exploration finger's contact force [N]
+  # the contact normal and point under a noisy tactile point, weighted by the accuracy the
+  # sensor states (core/control/local_controller.h, normal_rate, point_filter): at 0.5 mm the
+  # gait object matrix 13 / 12 / 13 -> 14 / 15 / 15 of 17 at seeds 1-3; exact sensing: no change
+  normal_rate: 1.0
+  point_filter: true
   pose_filter_time: 0.03     # vision low-pass [s]
   # as local_controller.yaml: the grip contacts carry the pose between vision frames, vision
   # pulls the position back slowly (0.5 cm noise: 7 gait cycles before the S4 drop vs 1 with a
