@@ -78,7 +78,7 @@ double PadWalkGain(double normal_rate, double point_sigma, double tip_radius, do
 
 double NormalFilterWeight(double normal_filter, double normal_rate, double point_sigma,
                           double tip_radius, double dt) {
-  if (!(normal_rate > 0 && point_sigma > 0 && dt > 0 && tip_radius > 0)) return normal_filter;
+  // normal_filter <= 1, so the exact sensor's gain 1 leaves it as it is
   return std::min(normal_filter, PadWalkGain(normal_rate, point_sigma, tip_radius, dt));
 }
 
@@ -87,17 +87,6 @@ double NormalFilterWeight(double normal_filter, double normal_rate, double point
 bool LocalManipulationController::LinkLeans(const SensorFrame& frame, int i) const {
   return frame.tactile[i].in_contact && !normal_[i].isZero() &&
          (tip_[i] - frames_[i][kJointsPerFinger - 1].translation()).dot(normal_[i]) < 0.0;
-}
-
-double LocalManipulationController::PointGain(const SensorFrame& frame, int i, double dt) const {
-  return config_.point_filter ? PadWalkGain(config_.normal_rate, frame.tactile[i].point_sigma,
-                                            model_.tip_radius(static_cast<Finger>(i)), dt)
-                              : 1.0;
-}
-
-Vec3 LocalManipulationController::PadPoint(const SensorFrame& frame, int i, double g) const {
-  const Vec3 sample = frames_[i][kJointsPerFinger].inverse() * frame.tactile[i].point;
-  return pad_point_valid_[i] ? Vec3(pad_point_[i] + g * (sample - pad_point_[i])) : sample;
 }
 
 void LocalManipulationController::UpdateContacts(const SensorFrame& frame, double dt) {
@@ -113,15 +102,20 @@ void LocalManipulationController::UpdateContacts(const SensorFrame& frame, doubl
     const double w = NormalFilterWeight(config_.normal_filter, config_.normal_rate, tac.point_sigma,
                                         model_.tip_radius(f), dt);
     // the contact point: the sample where it is exact, else filtered on the pad (point_filter)
-    const double g = PointGain(frame, i, dt);
+    const double g = config_.point_filter ? PadWalkGain(config_.normal_rate, tac.point_sigma,
+                                                        model_.tip_radius(f), dt)
+                                          : 1.0;
     contact_sigma_[i] = tac.point_sigma * (g < 1.0 ? std::sqrt(g / (2.0 - g)) : 1.0);
     if (g >= 1.0) {
       contact_[i] = tac.point;
       pad_point_valid_[i] = false;
     } else {
-      pad_point_[i] = PadPoint(frame, i, g);
+      const Pose& tip = frames_[i][kJointsPerFinger];
+      const Vec3 sample = tip.inverse() * tac.point;
+      pad_point_[i] =
+          pad_point_valid_[i] ? Vec3(pad_point_[i] + g * (sample - pad_point_[i])) : sample;
       pad_point_valid_[i] = true;
-      contact_[i] = frames_[i][kJointsPerFinger] * pad_point_[i];
+      contact_[i] = tip * pad_point_[i];
     }
     contact_time_[i] = frame.t;
     // normal estimate from the hand's own geometry: the tip sphere touches the object where

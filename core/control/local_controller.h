@@ -436,10 +436,6 @@ class LocalManipulationController {
   // the force channel (UpdateEstimate and Step see the same frame)
   void UpdateKinematics(const JointVector& q);
   void UpdateContacts(const SensorFrame& frame, double dt);
-  // point_filter: the gain for finger i's sample this tick (1: the sample itself), and the
-  // filtered point on the pad (fingertip frame) after this tick's sample with that gain
-  double PointGain(const SensorFrame& frame, int i, double dt) const;
-  Vec3 PadPoint(const SensorFrame& frame, int i, double g) const;
   void UpdateSlip(const SensorFrame& frame, double dt);
   bool LinkLeans(const SensorFrame& frame, int i) const;  // link_lean's test (the .cc states it)
   void UpdateVelocity(const SensorFrame& frame,

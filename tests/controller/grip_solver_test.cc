@@ -167,9 +167,9 @@ TEST(GripSolver, AMomentBandLeavesAMomentWithinItUnbalancedAtTheLevel) {
   for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(zero.force[i], exact.force[i]) << i;
 }
 
-// GripContact::stick: where the plan's extra force (a 1 N resultant along the grasp's symmetry
-// plane, a sideways load F and R can take alike) may go to either of two mirror-image contacts
-// at the same cost, a small stick on one sends it there; the total is unchanged
+// GripContact::stick: where the force the level asks over the floors (no load) may go to
+// either of two mirror-image contacts (F and R) at the same cost, a small stick on one sends
+// it there; the total is unchanged
 TEST(GripSolver, AStickBreaksATieBetweenEquallyGoodPlansTowardsTheStickingContact) {
   const GripSolver solver({.mu = 0.4 / 1.5, .edges = 4, .min_force = 0.3, .max_force = 4.0});
   const std::vector<GripContact> base = ThreeFingerGrasp();
